@@ -1,0 +1,35 @@
+// Grid fields of a hatching shape (paper Section 3): cols x rows cells over the shape's bbox,
+// values at cell centres, row-major from the top row.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+
+namespace burin {
+
+// Structure tensor [xx xy; xy yy] of a direction v = (x, y): xx = x^2, xy = x*y, yy = y^2 (Eq. 1).
+struct Tensor {
+  double xx = 0.5, xy = 0.5, yy = 0.5;  // default: the diagonal direction (1,1)/sqrt2
+  constexpr bool operator==(const Tensor&) const = default;
+};
+
+template <class T>
+struct Grid {
+  int cols = 0;
+  int rows = 0;
+  std::vector<T> values;  // size cols*rows, row-major from the top row
+
+  Grid() = default;
+  Grid(int c, int r, T fill) : cols(c), rows(r), values(std::size_t(c) * std::size_t(r), fill) {}
+  T& at(int col, int row) { return values[std::size_t(row) * std::size_t(cols) + std::size_t(col)]; }
+  const T& at(int col, int row) const {
+    return values[std::size_t(row) * std::size_t(cols) + std::size_t(col)];
+  }
+  std::size_t size() const { return values.size(); }
+};
+
+using ScalarGrid = Grid<double>;
+using TensorGrid = Grid<Tensor>;
+
+}  // namespace burin

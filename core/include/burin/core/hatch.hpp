@@ -1,0 +1,32 @@
+// Host-side convenience around the streamline engine: hatch a whole scene into owned marks.
+// The engine itself (burin/core/engine.hpp) is allocation-free and streams marks to a MarkSink.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "burin/core/mark.hpp"
+#include "burin/core/scene.hpp"
+
+namespace burin {
+
+enum class Seeding { grid, line, neighbour };
+
+struct HatchOptions {
+  Seeding seeding = Seeding::neighbour;  // the best-measured one is the default
+  double step = 0;                       // mm; 0 = per shape (its "step" or smallest spacing)
+};
+
+struct HatchStats {
+  std::size_t marks = 0;
+  std::size_t points = 0;
+  std::size_t arena_bytes = 0;  // largest arena used by one shape
+  double milliseconds = 0;
+};
+
+// Hatches every shape in scene order. On an engine status other than ok, throws
+// std::runtime_error naming the shape and the status description.
+std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options,
+                              HatchStats* stats = nullptr);
+
+}  // namespace burin

@@ -1,0 +1,17 @@
+// Reading scenes: JSON version 1 (docs/scene-format.md) or an Inkscape SVG drawing
+// (docs/inkscape.md). Throws burin::InputError naming file, place and what was expected.
+#pragma once
+#include <string>
+
+#include "burin/core/scene.hpp"
+
+namespace burin {
+
+// Dispatches on the extension: .svg -> import_svg_scene, anything else -> load_scene_json.
+// Shapes' "ops" recipes are replayed here, so the returned scene is ready for the engine.
+Scene load_scene(const std::string& path);
+Scene load_scene_json(const std::string& path);
+Scene parse_scene_json(const std::string& text, const std::string& source_name);
+Scene import_svg_scene(const std::string& path);
+
+}  // namespace burin

@@ -1,0 +1,27 @@
+#include "burin/core/engine_status.hpp"
+
+namespace burin {
+
+namespace {
+struct Entry {
+  EngineStatus status;
+  const char* text;
+};
+constexpr Entry kTable[] = {
+    {EngineStatus::ok, "ok"},
+    {EngineStatus::arena_exhausted, "engine arena exhausted (smaller than bytes_needed)"},
+    {EngineStatus::too_many_points, "point capacity reached (scene too dense for the memory limit)"},
+    {EngineStatus::too_many_seeds, "seed queue capacity reached"},
+    {EngineStatus::too_many_marks, "mark capacity reached"},
+    {EngineStatus::invalid_shape, "invalid shape (empty grid, non-positive spacing or empty bbox)"},
+    {EngineStatus::sink_stopped, "stopped by the mark sink"},
+};
+}  // namespace
+
+const char* describe(EngineStatus status) {
+  for (const Entry& e : kTable)
+    if (e.status == status) return e.text;
+  return "unknown status";
+}
+
+}  // namespace burin

@@ -1,0 +1,37 @@
+// Planned pen paths: what the writers turn into G-code / HPGL / SVG.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+
+namespace burin {
+
+struct PenPath {
+  int pen = 1;                 // pen / layer number
+  int mark = -1;               // index of the source mark (into the marks vector given to plan)
+  std::vector<Vec2> points;    // pen-down polyline, scene mm
+  std::vector<double> z;       // optional, per point: pen depth in mm (Z-pressure mode), else empty
+};
+
+struct PlanStats {
+  double pen_down_mm = 0;
+  double pen_up_mm = 0;
+  std::size_t pen_lifts = 0;
+  double estimated_seconds = 0;
+};
+
+struct Plan {
+  std::vector<PenPath> paths;  // in plotting order; pens grouped
+  PlanStats stats;
+};
+
+// One line of writer output with the mark it draws (-1 for setup, travel and footer lines),
+// so a streamer can journal which marks were acknowledged.
+struct OutputLine {
+  std::string text;  // without the line terminator
+  int mark = -1;
+};
+
+}  // namespace burin

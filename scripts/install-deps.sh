@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package burin builds, tests or benchmarks with. Idempotent.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config ccache git
+  libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev   # fields, mask editing
+  nlohmann-json3-dev libtomlplusplus-dev libpugixml-dev libnanoflann-dev
+  libcli11-dev libcairo2-dev libserialport-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev clang-format                         # fuzzers, sanitizers, style
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

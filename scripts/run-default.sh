@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the Debian packages, builds burin (Release) and runs the main job on the bundled
+# default scene: hatch -> plan -> G-code -> stream to the built-in simulated plotter -> PNG.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build-release -G Ninja -DCMAKE_BUILD_TYPE=Release -DBURIN_TESTS=OFF >/dev/null
+cmake --build build-release -j"$(nproc)" --target burin
+mkdir -p out
+./build-release/cli/burin plot configs/scenes/default.json --preview out/default.png "$@"

@@ -1,0 +1,2 @@
+// Skeleton translation unit: the simulator issue replaces it.
+namespace burin::sim {}

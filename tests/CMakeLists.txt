@@ -1,0 +1,33 @@
+# One GoogleTest executable per module (tests mirror the sources), discovered by ctest.
+include(GoogleTest)
+
+# burin_test_suite(NAME DIR LIBS...): every DIR/*.cpp into one executable test_NAME.
+function(burin_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main burin_warnings)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${name} PRIVATE
+    BURIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BURIN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    BURIN_EXE="$<TARGET_FILE:burin>")
+  add_dependencies(test_${name} burin)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 300)
+endfunction()
+
+burin_test_suite(core core burin::core nlohmann_json::nlohmann_json)
+burin_test_suite(gcode gcode burin::gcode burin::core)
+burin_test_suite(sim sim burin::sim burin::gcode burin::core)
+burin_test_suite(plotter plotter burin::plotter burin::sim burin::gcode burin::core util)
+burin_test_suite(cli cli burin::core nlohmann_json::nlohmann_json)
+
+if(BURIN_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(BURIN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
