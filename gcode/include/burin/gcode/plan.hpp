@@ -1,0 +1,32 @@
+// Marks -> pen paths: width by passes, simplification, merging, ordering, time estimate
+// (docs/planning.md). Deterministic: the same marks and options give the same plan.
+#pragma once
+#include <vector>
+
+#include "burin/core/mark.hpp"
+#include "burin/gcode/penpath.hpp"
+#include "burin/gcode/profile.hpp"
+
+namespace burin {
+
+struct PlanOptions {
+  int passes = 0;               // 0 = auto (ceil(w_max / nib)), else a fixed number N >= 1
+  double improve_seconds = 1.0; // s, safety cap on the 2-opt / Or-opt pass (the work budget
+                                // is a deterministic move-evaluation count; see planning.md)
+  bool improve = true;          // run 2-opt / Or-opt after greedy nearest neighbour
+  bool z_pressure = false;      // brush pens: one pass, width -> Z depth (G-code, z_axis only)
+  bool order = true;            // false: keep the marks' input order (pens still grouped)
+};
+
+// Plans every mark (marks[i] -> PenPath.mark == i). Pens are plotted in ascending order.
+Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
+                const PlanOptions& options);
+
+// Plot time in seconds: acceleration-aware trapezoid model (GRBL-like junction speeds from
+// junction_deviation) with the profile's feeds, acceleration, and pen lift/drop delays.
+double estimate_seconds(const Plan& plan, const MachineProfile& machine);
+
+// Recomputes plan.stats (lengths, lifts, estimated time) from plan.paths.
+PlanStats compute_stats(const Plan& plan, const MachineProfile& machine);
+
+}  // namespace burin

@@ -1,0 +1,50 @@
+// Plan -> GRBL G-code, HPGL, vpype-compatible SVG (docs/profiles.md for the machine mapping).
+// Every OutputLine carries the index of the mark it draws (-1 for setup, pen changes, footer);
+// the lines of one mark (travel into it, pen down, drawing, lifts between its own pieces) are
+// contiguous, so a streamer can journal acknowledged marks and resume after one.
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "burin/gcode/penpath.hpp"
+#include "burin/gcode/profile.hpp"
+
+namespace burin {
+
+// Stable numbers; descriptions in writer_status_description().
+enum class WriterStatus : int {
+  ok = 0,
+  outside_paper = 1,    // a point lies outside the paper
+  outside_travel = 2,   // a mapped point lies outside the machine's travel
+  outside_device = 3,   // HPGL: outside the paper's plotter-unit window (hard clip)
+  wrong_dialect = 4,    // e.g. HPGL requested for a GRBL profile
+  line_too_long = 5,    // a G-code line would exceed GRBL's 80-character buffer
+};
+const char* writer_status_description(WriterStatus status);
+
+// Checks that every point of the plan fits the paper and the machine (for HPGL: the paper's
+// device window). On failure, *message says by how much, in mm, and along which axis.
+WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
+                             const PaperProfile& paper, std::string* message);
+
+// paper "" = machine.default_paper. Throw burin::InputError (file = machine.source) when the
+// plan does not fit, with check_plan_fits()'s message.
+std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine,
+                                    const std::string& paper = "");
+std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machine,
+                                   const std::string& paper = "");
+// One inkscape layer per pen (label "pen N", id "layerN"), stroke width = nib width, mm.
+void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out);
+void write_plan_svg(const Plan& plan, const MachineProfile& machine, const std::string& paper,
+                    std::ostream& out);
+
+// Writes the lines, each followed by '\n', atomically (burin::write_file_atomically).
+void save_lines(const std::string& path, const std::vector<OutputLine>& lines);
+// Total bytes of the lines including one '\n' each.
+std::size_t byte_count(const std::vector<OutputLine>& lines);
+
+// Compact fixed-decimal number: at most `decimals` decimals, trailing zeros and "-0" dropped.
+std::string format_number(double value, int decimals);
+
+}  // namespace burin
