@@ -1,0 +1,19 @@
+// Shared glue for every command that turns a scene into pen paths: load -> hatch -> plan.
+#pragma once
+#include <string>
+
+#include "burin/core/hatch.hpp"
+#include "burin/gcode/plan.hpp"
+#include "burin/gcode/profile.hpp"
+
+namespace burin::cli {
+
+// Loads the scene (JSON or SVG), hatches it, plans the marks for `machine`. Progress and a
+// one-line summary go to stderr unless quiet. Throws InputError / std::runtime_error.
+Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
+                     const PlanOptions& options, const HatchOptions& hatch, bool quiet);
+
+// "auto" -> 0, "1".."999" -> N; anything else throws InputError naming the option.
+int parse_passes_option(const std::string& text);
+
+}  // namespace burin::cli
