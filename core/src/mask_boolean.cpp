@@ -1,0 +1,103 @@
+// The only translation unit that includes CGAL (heavy templates). See mask_boolean.hpp.
+#include "burin/core/mask_boolean.hpp"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <stdexcept>
+
+namespace burin {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Polygon = CGAL::Polygon_2<Kernel>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+
+// Distinct consecutive points, without a repeated closing point.
+Polygon to_polygon(const Polyline& curve) {
+  Polygon poly;
+  for (Vec2 p : curve) {
+    const Kernel::Point_2 q(p.x, p.y);
+    if (poly.is_empty() || *(poly.vertices_end() - 1) != q) poly.push_back(q);
+  }
+  while (poly.size() > 1 && *poly.vertices_begin() == *(poly.vertices_end() - 1))
+    poly.erase(poly.vertices_end() - 1);
+  return poly;
+}
+
+std::string problem_of(const Polygon& poly) {
+  if (poly.size() < 3) return "a closed curve needs at least 3 distinct points";
+  if (!poly.is_simple()) return "the closed curve crosses or touches itself";
+  if (poly.orientation() == CGAL::COLLINEAR) return "the closed curve encloses no area";
+  return "";
+}
+
+Polygon checked(const Polyline& curve, const char* what) {
+  Polygon poly = to_polygon(curve);
+  const std::string problem = problem_of(poly);
+  if (!problem.empty()) throw std::invalid_argument(std::string(what) + ": " + problem);
+  if (poly.is_clockwise_oriented()) poly.reverse_orientation();
+  return poly;
+}
+
+PolygonSet even_odd_region(const std::vector<Polyline>& mask) {
+  PolygonSet set;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    set.symmetric_difference(checked(mask[i], ("mask curve " + std::to_string(i)).c_str()));
+  return set;
+}
+
+Polyline to_polyline(const Polygon& poly) {
+  Polyline out;
+  out.reserve(poly.size());
+  for (auto v = poly.vertices_begin(); v != poly.vertices_end(); ++v)
+    out.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
+  return out;
+}
+
+std::vector<Polyline> to_mask(const PolygonSet& set) {
+  std::vector<PolygonWithHoles> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  std::vector<Polyline> mask;
+  for (const PolygonWithHoles& part : parts) {
+    mask.push_back(to_polyline(part.outer_boundary()));
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) mask.push_back(to_polyline(*h));
+  }
+  return mask;
+}
+
+}  // namespace
+
+std::string closed_curve_problem(const Polyline& curve) {
+  return problem_of(to_polygon(curve));
+}
+
+std::vector<Polyline> mask_union(const std::vector<Polyline>& mask, const Polyline& curve) {
+  PolygonSet set = even_odd_region(mask);
+  set.join(checked(curve, "curve"));
+  return to_mask(set);
+}
+
+std::vector<Polyline> mask_difference(const std::vector<Polyline>& mask, const Polyline& curve) {
+  PolygonSet set = even_odd_region(mask);
+  set.difference(checked(curve, "curve"));
+  return to_mask(set);
+}
+
+double mask_area(const std::vector<Polyline>& mask) {
+  std::vector<PolygonWithHoles> parts;
+  even_odd_region(mask).polygons_with_holes(std::back_inserter(parts));
+  double area = 0;
+  for (const PolygonWithHoles& part : parts) {
+    area += CGAL::to_double(part.outer_boundary().area());
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
+      area -= std::abs(CGAL::to_double(h->area()));
+  }
+  return area;
+}
+
+}  // namespace burin

@@ -1,0 +1,53 @@
+// Internal to the ops recipe (ops_*.cpp): checked reads of one op's JSON fields. Every wrong
+// value becomes one InputError naming the file, "<ops path>/<index>/<field>" and what was
+// expected.
+#pragma once
+#include <array>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+
+namespace burin::ops {
+
+inline constexpr long kMaxGridCells = 4'000'000;  // same limit as the scene loader
+inline constexpr double kMinSpacing = 0.05;       // mm, as the scene loader
+
+class OpReader {
+ public:
+  // `path`: JSON pointer of the op itself ("/shapes/0/ops/3").
+  OpReader(const nlohmann::json& op, const std::string& file, std::string path);
+
+  const std::string& name() const { return name_; }
+  bool has(const char* key) const;
+  [[noreturn]] void fail(const char* key, const std::string& what) const;  // key "" = the op
+  void allow_only(std::initializer_list<const char*> keys) const;          // besides "op"
+
+  // Finite number in [lo, hi]; the fallback is used when the key is absent.
+  double number(const char* key, double lo, double hi) const;
+  double number_or(const char* key, double fallback, double lo, double hi) const;
+  long integer(const char* key, long lo, long hi) const;
+  std::array<double, 2> pair(const char* key, double lo, double hi) const;
+  std::string choice(const char* key, std::initializer_list<const char*> options) const;
+  std::string choice_or(const char* key, const char* fallback,
+                        std::initializer_list<const char*> options) const;
+  std::string text(const char* key) const;  // non-empty string
+  Vec2 point(const char* key) const;
+  Polyline stroke(const char* key) const;        // >= 2 points, some length
+  Polyline closed_curve(const char* key) const;  // simple closed curve (mask_boolean check)
+  std::vector<Polyline> strokes(const char* key, std::size_t min_count) const;
+
+ private:
+  const nlohmann::json& require(const char* key) const;
+  Polyline read_points(const nlohmann::json& v, const std::string& place) const;
+  [[noreturn]] void fail_at(const std::string& place, const std::string& what) const;
+  const nlohmann::json& op_;
+  const std::string& file_;
+  std::string path_, name_;
+};
+
+std::string describe(const nlohmann::json& v);  // type (and value) for messages
+
+}  // namespace burin::ops
