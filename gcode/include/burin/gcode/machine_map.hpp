@@ -16,7 +16,8 @@ namespace burin {
 
 inline constexpr double kHpglUnitsPerMm = 40.0;
 
-Vec2 to_machine(Vec2 scene_mm, const MachineProfile& machine, const PaperProfile& paper);
-Vec2 to_scene(Vec2 machine, const MachineProfile& machine, const PaperProfile& paper);
+Vec2 to_machine(Vec2 scene_mm, const MachineProfile& machine,
+                const PaperProfile& paper);  // mm or plotter units
+Vec2 to_scene(Vec2 machine_units, const MachineProfile& machine, const PaperProfile& paper);
 
 }  // namespace burin

@@ -15,11 +15,11 @@ namespace burin {
 // Stable numbers; descriptions in writer_status_description().
 enum class WriterStatus : int {
   ok = 0,
-  outside_paper = 1,    // a point lies outside the paper
-  outside_travel = 2,   // a mapped point lies outside the machine's travel
-  outside_device = 3,   // HPGL: outside the paper's plotter-unit window (hard clip)
-  wrong_dialect = 4,    // e.g. HPGL requested for a GRBL profile
-  line_too_long = 5,    // a G-code line would exceed GRBL's 80-character buffer
+  outside_paper = 1,   // a point lies outside the paper
+  outside_travel = 2,  // a mapped point lies outside the machine's travel
+  outside_device = 3,  // HPGL: outside the paper's plotter-unit window (hard clip)
+  wrong_dialect = 4,   // e.g. HPGL requested for a GRBL profile
+  line_too_long = 5,   // a G-code line would exceed GRBL's 80-character buffer
 };
 const char* writer_status_description(WriterStatus status);
 
