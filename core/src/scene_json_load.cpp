@@ -1,0 +1,138 @@
+// Entry points of scene reading (burin/core/scene_io.hpp): files to text, text to JSON with
+// syntax errors by line and column, JSON to the scene model.
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "burin/core/error.hpp"
+#include "burin/core/scene_io.hpp"
+#include "scene_json_detail.hpp"
+
+namespace burin {
+
+namespace scene_json {
+
+namespace {
+
+constexpr std::size_t kMaxFileBytes = std::size_t(512) << 20;
+
+// Tracks the JSON pointer while nlohmann's parser runs, to name duplicate keys (which the
+// parser would otherwise resolve silently by keeping the last one) and to bound nesting.
+class PathTracker {
+ public:
+  PathTracker(const std::string& file) : file_(file) {}
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (depth > kMaxNesting)
+      At{&file_, pointer()}.fail("nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        frames_.push_back({event == E::object_start, {}, {}, 0});
+        break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) At{&file_, pointer()}.fail("duplicate key");
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        next_element();
+        break;
+      case E::value:
+        next_element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+  void next_element() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  std::string pointer() const {
+    At at{&file_, ""};
+    for (const Frame& f : frames_) at = f.object ? at / f.key : at / f.index;
+    return at.path;
+  }
+  const std::string& file_;
+  std::vector<Frame> frames_;
+};
+
+std::string line_column(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash + 1);
+}
+
+}  // namespace
+
+json parse_text(const std::string& text, const std::string& file) {
+  try {
+    return json::parse(text, PathTracker(file));
+  } catch (const json::parse_error& e) {
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
+    // syntax error while parsing value - ..."; keep the part after the position.
+    std::string what = e.what();
+    const std::size_t colon = what.find(": ", what.find("parse error"));
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw InputError(file, line_column(text, e.byte), "invalid JSON: " + what);
+  }
+}
+
+}  // namespace scene_json
+
+std::string scene_json::read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0 || std::size_t(size) > scene_json::kMaxFileBytes)
+    throw InputError(path, "", "not a readable file of at most 512 MiB");
+  in.seekg(0);
+  std::string text(std::size_t(size), '\0');
+  in.read(text.data(), size);
+  if (!in) throw InputError(path, "", "read failed");
+  return text;
+}
+
+Scene parse_scene_json(const std::string& text, const std::string& source_name) {
+  return scene_json::scene_from_json(scene_json::parse_text(text, source_name), source_name,
+                                     scene_json::directory_of(source_name));
+}
+
+Scene load_scene_json(const std::string& path) {
+  return parse_scene_json(scene_json::read_text_file(path), path);
+}
+
+Scene load_scene(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "svg" ? import_svg_scene(path) : load_scene_json(path);
+}
+
+}  // namespace burin

@@ -1,0 +1,168 @@
+// Scene JSON version 1 (docs/scene-format.md) to the scene model: one shape at a time, then its
+// "ops" recipe replayed (burin/core/ops.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "burin/core/ops.hpp"
+#include "scene_json_detail.hpp"
+
+namespace burin::scene_json {
+
+namespace {
+
+BBox bbox_of(const std::vector<Polyline>& curves) {
+  BBox b{1e300, 1e300, -1e300, -1e300};
+  for (const Polyline& c : curves)
+    for (Vec2 p : c)
+      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+  return b;
+}
+
+BBox read_bbox(const json& v, const At& at) {
+  if (!v.is_array() || v.size() != 4)
+    at.fail("expected [x0, y0, x1, y1] in mm, got " + type_name(v));
+  const BBox b{number(v[0], at / 0), number(v[1], at / 1), number(v[2], at / 2),
+               number(v[3], at / 3)};
+  if (!(b.x0 < b.x1 && b.y0 < b.y1)) at.fail("expected x0 < x1 and y0 < y1");
+  return b;
+}
+
+// Paper Section 3: a shape filling a square canvas gets 50 x 50 cells.
+std::pair<int, int> default_resolution(const BBox& b, const Scene& scene) {
+  const double cell = std::max(scene.canvas_width, scene.canvas_height) / 50.0;
+  auto cells = [&](double extent) {
+    return int(std::clamp(std::ceil(extent / cell - 1e-9), 1.0, double(kMaxGridCells)));
+  };
+  return {cells(b.width()), cells(b.height())};
+}
+
+std::pair<int, int> read_resolution(const json& v, const At& at) {
+  if (!v.is_array() || v.size() != 2) at.fail("expected [cols, rows], got " + type_name(v));
+  const long cols = integer(v[0], at / 0, 1, kMaxGridCells);
+  const long rows = integer(v[1], at / 1, 1, kMaxGridCells);
+  if (cols * rows > kMaxGridCells)
+    at.fail(std::to_string(cols) + " x " + std::to_string(rows) + " cells exceed the limit of " +
+            std::to_string(kMaxGridCells) + " cells");
+  return {int(cols), int(rows)};
+}
+
+double min_value(const ScalarGrid& g) {
+  return *std::min_element(g.values.begin(), g.values.end());
+}
+
+// The engine stores every mark point; refuse scenes that could not fit in memory.
+void check_budget(const HatchingShape& s, const At& at) {
+  const double spacing = min_value(s.spacing);
+  const double step = s.step > 0 ? s.step : spacing;
+  const double points = s.bbox.width() * s.bbox.height() / (spacing * step);
+  if (points > kMaxMarkPoints)
+    (at / (s.step > 0 ? "step" : "spacing"))
+        .fail("spacing " + format_number(spacing) + " mm and step " + format_number(step) +
+              " mm over a " + format_number(s.bbox.width()) + " x " +
+              format_number(s.bbox.height()) + " mm bbox need about " + format_number(points) +
+              " mark points, above the limit of " + format_number(kMaxMarkPoints) +
+              " (bbox area / (spacing x step))");
+}
+
+HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool creates) {
+  expect_keys(v, at,
+              {"name", "pen", "mask", "barriers", "bbox", "resolution", "width", "spacing",
+               "direction", "step", "ops"});
+  HatchingShape s;
+  const json& name = require(v, at, "name");
+  if (!name.is_string() || name.get<std::string>().empty())
+    (at / "name").fail("expected a non-empty string, got " + type_name(name));
+  s.name = name.get<std::string>();
+  if (const json* pen = find(v, "pen")) s.pen = int(integer(*pen, at / "pen", 1, kMaxPen));
+
+  if (creates) {
+    // The create op sets mask and bbox; a second source for them would be silently dropped.
+    for (const char* key : {"mask", "bbox"})
+      if (find(v, key))
+        (at / key).fail("not allowed: the shape's first op creates its mask and bbox");
+  } else {
+    s.mask = polylines(require(v, at, "mask"), at / "mask", 1);
+    if (s.mask.empty()) (at / "mask").fail("expected at least one closed curve");
+    validate_mask(s.mask, at / "mask");
+    s.bbox = bbox_of(s.mask);
+    if (const json* b = find(v, "bbox")) s.bbox = read_bbox(*b, at / "bbox");
+  }
+  if (const json* b = find(v, "barriers")) s.barriers = polylines(*b, at / "barriers", 2);
+
+  if (const json* r = find(v, "resolution"))
+    std::tie(s.cols, s.rows) = read_resolution(*r, at / "resolution");
+  else if (!creates)
+    std::tie(s.cols, s.rows) = default_resolution(s.bbox, scene);
+  // A created shape has no grid yet: its fields are uniform 1 x 1 grids the create op expands.
+  const int gc = std::max(s.cols, 1), gr = std::max(s.rows, 1);
+  auto uniform_only = [&](const char* key) {
+    const json* f = find(v, key);
+    if (creates && f && f->is_object())
+      (at / key).fail("expected a uniform value: the shape's first op creates its grid");
+    return f;
+  };
+  const json* width = uniform_only("width");
+  const json* spacing = uniform_only("spacing");
+  const json* direction = uniform_only("direction");
+  const json default_width = 0.5, default_spacing = 2.0, default_direction = -45.0;
+  if (!creates) {
+    width = &require(v, at, "width");
+    spacing = &require(v, at, "spacing");
+    direction = &require(v, at, "direction");
+  }
+  s.width = scalar_field(width ? *width : default_width, at / "width", gc, gr, 0.0, "mm");
+  s.spacing =
+      scalar_field(spacing ? *spacing : default_spacing, at / "spacing", gc, gr, kMinSpacing, "mm");
+  s.direction =
+      direction_field(direction ? *direction : default_direction, at / "direction", gc, gr);
+  if (const json* step = find(v, "step")) {
+    s.step = number(*step, at / "step");
+    if (s.step < kMinStep)
+      (at / "step")
+          .fail("expected a step >= " + format_number(kMinStep) + " mm, got " +
+                format_number(s.step));
+  }
+  if (!creates) check_budget(s, at);
+  return s;
+}
+
+}  // namespace
+
+Scene scene_from_json(const json& doc, const std::string& file, const std::string& scene_dir) {
+  const At root{&file, ""};
+  expect_keys(doc, root, {"burin", "canvas", "shapes"});
+  const json& version = require(doc, root, "burin");
+  if (!version.is_number() || version.get<double>() != 1.0)
+    (root / "burin").fail("expected the format version 1, got " + version.dump());
+  Scene scene;
+  scene.source = file;
+  const json& canvas = require(doc, root, "canvas");
+  expect_keys(canvas, root / "canvas", {"width", "height"});
+  for (const char* key : {"width", "height"}) {
+    const At at = root / "canvas" / key;
+    const double d = number(require(canvas, root / "canvas", key), at);
+    if (!(d > 0)) at.fail("expected a positive size in mm, got " + format_number(d));
+    (key[0] == 'w' ? scene.canvas_width : scene.canvas_height) = d;
+  }
+  const json& shapes = require(doc, root, "shapes");
+  if (!shapes.is_array())
+    (root / "shapes").fail("expected an array of shapes, got " + type_name(shapes));
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const At at = root / "shapes" / i;
+    const json* ops = shapes[i].is_object() ? find(shapes[i], "ops") : nullptr;
+    if (ops && !ops->is_array())
+      (at / "ops").fail("expected an array of operations, got " + type_name(*ops));
+    const bool creates = ops && ops_create_shape(*ops);
+    HatchingShape base = read_shape(shapes[i], at, scene, creates);
+    if (!ops) {
+      scene.shapes.push_back(std::move(base));
+      continue;
+    }
+    for (HatchingShape& s :
+         replay_ops(std::move(base), *ops, scene, file, (at / "ops").path, scene_dir))
+      scene.shapes.push_back(std::move(s));
+  }
+  return scene;
+}
+
+}  // namespace burin::scene_json

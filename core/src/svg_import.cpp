@@ -1,0 +1,285 @@
+// Inkscape drawings to scenes (docs/inkscape.md): each top-level layer or group is a hatching
+// shape; its paths are mask curves, barriers, multi-dir guides or source strokes by their label,
+// class or id; the result is scene JSON version 1, validated by the scene loader with errors
+// mapped back to the SVG elements they came from.
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "burin/core/error.hpp"
+#include "burin/core/svg_import.hpp"
+#include "scene_json_detail.hpp"
+#include "svg_document.hpp"
+#include "svg_shape_params.hpp"
+
+namespace burin {
+
+namespace {
+
+using nlohmann::json;
+using svg::Affine;
+using svg::SvgSyntaxError;
+
+enum class Role { none, mask, barrier, guide, source };
+constexpr const char* kRoleNames[] = {"", "mask", "barrier", "guide", "source"};
+
+bool starts_with_word(std::string text, std::string_view role) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return text.rfind(role, 0) == 0;
+}
+
+// Label first (what Inkscape's Layers and Objects panel shows), then class words, then id.
+Role role_of(const pugi::xml_node& el) {
+  for (int r = 1; r <= 4; ++r)
+    if (starts_with_word(el.attribute("inkscape:label").value(), kRoleNames[r])) return Role(r);
+  std::istringstream classes(el.attribute("class").value());
+  for (std::string word; classes >> word;)
+    for (int r = 1; r <= 4; ++r)
+      if (word == kRoleNames[r] || word == "burin-" + std::string(kRoleNames[r])) return Role(r);
+  for (int r = 1; r <= 4; ++r)
+    if (starts_with_word(el.attribute("id").value(), kRoleNames[r])) return Role(r);
+  return Role::none;
+}
+
+Affine transform_of(const pugi::xml_node& el) {
+  const pugi::xml_attribute t = el.attribute("transform");
+  return t ? svg::parse_transform(t.value()) : Affine{};
+}
+
+double rounded(double v) {
+  return std::round(v * 1e5) / 1e5;
+}  // 10 nm: far below tolerance
+
+json points_json(const Polyline& line) {
+  json out = json::array();
+  for (Vec2 p : line) out.push_back(json::array({rounded(p.x), rounded(p.y)}));
+  return out;
+}
+
+// Where a piece of the scene JSON came from, for error messages.
+struct Origin {
+  std::string pointer;  // "/shapes/0/mask/2"
+  std::string place;    // "element \"mask1\", subpath 1"
+};
+
+struct Collected {
+  std::vector<Polyline> curves[5];
+  std::vector<std::string> places[5];  // origin of each curve
+  std::vector<double> source_widths;   // data-burin-width of each source stroke (NaN if none)
+};
+
+class ShapeWalker {
+ public:
+  ShapeWalker(double tolerance, Collected& out) : tol_(tolerance), out_(out) {}
+
+  void walk(const pugi::xml_node& group, const Affine& m, Role inherited) {
+    for (pugi::xml_node el = group.first_child(); el; el = el.next_sibling()) {
+      if (el.type() != pugi::node_element || svg::is_hidden(el)) continue;
+      const std::string_view name = el.name();
+      try {
+        const Role own = role_of(el);
+        const Role role = own != Role::none ? own : inherited;
+        if (name == "g" || name == "a" || name == "switch") {
+          walk(el, m * transform_of(el), role);
+        } else if (svg::is_geometry(name)) {
+          add(el, m * transform_of(el), role);
+        } else if (name == "use") {
+          throw SvgSyntaxError(
+              "clones (<use>) are not supported; unlink the clone first (Edit > Clone > Unlink "
+              "Clone)");
+        }  // text, images, titles and the like carry no geometry for hatching
+      } catch (const SvgSyntaxError& e) {
+        throw InputError("", svg::describe(el), e.what());
+      }
+    }
+  }
+
+ private:
+  void add(const pugi::xml_node& el, const Affine& m, Role role) {
+    if (role == Role::none)
+      throw SvgSyntaxError(
+          "not marked as mask, barrier, guide or source: start its label "
+          "(Object Properties), id or class with one of these words, or hide it");
+    const std::vector<svg::Subpath> parts = svg::element_subpaths(el, m, tol_);
+    if (parts.empty()) throw SvgSyntaxError("has no drawable outline");
+    const std::size_t r = std::size_t(role);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      out_.curves[r].push_back(parts[k].points);
+      out_.places[r].push_back(svg::describe(el) +
+                               (parts.size() > 1 ? ", subpath " + std::to_string(k + 1) : ""));
+      if (role == Role::source) {
+        const char* w = el.attribute("data-burin-width").value();
+        out_.source_widths.push_back(*w ? std::strtod(w, nullptr) : std::nan(""));
+      }
+    }
+  }
+  double tol_;
+  Collected& out_;
+};
+
+struct Built {
+  json scene;
+  std::vector<Origin> origins;
+};
+
+void add_curves(json& shape, const char* key, const Collected& c, Role role,
+                std::size_t shape_index, std::vector<Origin>& origins) {
+  const std::size_t r = std::size_t(role);
+  if (c.curves[r].empty()) return;
+  json lines = json::array();
+  for (std::size_t k = 0; k < c.curves[r].size(); ++k) {
+    origins.push_back(
+        {"/shapes/" + std::to_string(shape_index) + "/" + key + "/" + std::to_string(k),
+         c.places[r][k]});
+    lines.push_back(points_json(c.curves[r][k]));
+  }
+  shape[key] = std::move(lines);
+}
+
+json shape_json(const pugi::xml_node& layer, const Affine& m, std::size_t index, double tol,
+                std::vector<Origin>& origins) {
+  const svg::ShapeParams params = svg::shape_params(layer, int(index));
+  const std::string where = "layer \"" + params.name + "\" (" + svg::describe(layer) + ")";
+  origins.push_back({"/shapes/" + std::to_string(index), where});
+  Collected c;
+  ShapeWalker(tol, c).walk(layer, m, role_of(layer));
+  json shape = json::object();
+  shape["name"] = params.name;
+  shape.update(params.keys);
+  add_curves(shape, "mask", c, Role::mask, index, origins);
+  add_curves(shape, "barriers", c, Role::barrier, index, origins);
+  const auto& sources = c.curves[std::size_t(Role::source)];
+  const auto& guides = c.curves[std::size_t(Role::guide)];
+  json ops = json::array();
+  if (!sources.empty()) {
+    if (sources.size() != 2)
+      throw SvgSyntaxError("needs exactly two source strokes to create the shape from, got " +
+                           std::to_string(sources.size()));
+    if (shape.contains("mask"))
+      throw SvgSyntaxError(
+          "has both source strokes and mask paths; a shape created from source "
+          "strokes takes its mask from them, so remove one or the other");
+    json op = {{"op", "create_from_strokes"},
+               {"strokes", json::array({points_json(sources[0]), points_json(sources[1])})}};
+    if (!std::isnan(c.source_widths[0]) && !std::isnan(c.source_widths[1]))
+      op["widths"] = json::array({c.source_widths[0], c.source_widths[1]});
+    ops.push_back(std::move(op));
+  } else if (!shape.contains("mask")) {
+    throw SvgSyntaxError(
+        "has no mask: label a closed path \"mask\" (or draw two \"source\" strokes)");
+  }
+  if (!guides.empty()) {
+    json g = json::array();
+    for (const Polyline& line : guides) g.push_back(points_json(line));
+    ops.push_back({{"op", "multi_dir"}, {"guides", std::move(g)}});
+  }
+  if (!ops.empty()) shape["ops"] = std::move(ops);
+  return shape;
+}
+
+std::string line_column(const std::string& text, std::ptrdiff_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::ptrdiff_t i = 0; i < offset && std::size_t(i) < text.size(); ++i) {
+    column = text[std::size_t(i)] == '\n' ? 1 : column + 1;
+    line += text[std::size_t(i)] == '\n';
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Built build(const std::string& text, const std::string& file, const SvgImportOptions& options) {
+  if (!(options.tolerance > 0)) throw InputError(file, "", "flattening tolerance must be positive");
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
+  if (!parsed)
+    throw InputError(file, line_column(text, parsed.offset),
+                     std::string("invalid XML: ") + parsed.description());
+  const pugi::xml_node root = doc.document_element();
+  if (std::string_view(root.name()) != "svg")
+    throw InputError(file, "",
+                     "not an SVG document (root element <" + std::string(root.name()) + ">)");
+  Built b;
+  svg::Frame frame;
+  try {
+    frame = svg::document_frame(root);
+  } catch (const SvgSyntaxError& e) {
+    throw InputError(file, "<svg>", e.what());
+  }
+  b.scene = {{"burin", 1},
+             {"canvas", {{"width", rounded(frame.width_mm)}, {"height", rounded(frame.height_mm)}}},
+             {"shapes", json::array()}};
+  for (pugi::xml_node el = root.first_child(); el; el = el.next_sibling()) {
+    if (el.type() != pugi::node_element || svg::is_hidden(el)) continue;
+    const std::string_view name = el.name();
+    try {
+      if (name == "g") {
+        if (starts_with_word(el.attribute("inkscape:label").value(), "#")) continue;
+        const std::size_t index = b.scene["shapes"].size();
+        b.scene["shapes"].push_back(
+            shape_json(el, frame.to_mm * transform_of(el), index, options.tolerance, b.origins));
+      } else if (svg::is_geometry(name) || name == "use") {
+        throw SvgSyntaxError("is outside any layer; move it into the layer of its hatching shape");
+      }
+    } catch (const SvgSyntaxError& e) {
+      throw InputError(file, svg::describe(el), e.what());
+    } catch (const InputError& e) {
+      throw InputError(file, e.place(), std::string(e.what()).substr(e.place().size() + 2));
+    }
+  }
+  if (b.scene["shapes"].empty())
+    throw InputError(file, "",
+                     "no hatching shapes: draw each shape in its own layer (docs/inkscape.md)");
+  return b;
+}
+
+// The loader's error, re-placed at the SVG element the offending JSON came from.
+[[noreturn]] void rethrow_at_origin(const InputError& e, const std::vector<Origin>& origins) {
+  std::string what = e.what();
+  const std::string prefix = e.file() + ": " + e.place() + ": ";
+  if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+  const Origin* best = nullptr;
+  for (const Origin& o : origins) {
+    const std::string& p = e.place();
+    if (p.rfind(o.pointer, 0) == 0 &&
+        (p.size() == o.pointer.size() || p[o.pointer.size()] == '/') &&
+        (!best || o.pointer.size() > best->pointer.size()))
+      best = &o;
+  }
+  if (!best) throw e;
+  const std::string rest = e.place().substr(best->pointer.size());
+  throw InputError(e.file(), best->place, (rest.empty() ? "" : rest.substr(1) + ": ") + what);
+}
+
+Scene to_scene(const Built& b, const std::string& file) {
+  try {
+    const std::size_t slash = file.find_last_of('/');
+    return scene_json::scene_from_json(
+        b.scene, file, slash == std::string::npos ? "." : file.substr(0, slash + 1));
+  } catch (const InputError& e) {
+    rethrow_at_origin(e, b.origins);
+  }
+}
+
+}  // namespace
+
+json svg_to_scene_json(const std::string& text, const std::string& source,
+                       const SvgImportOptions& o) {
+  Built b = build(text, source, o);
+  to_scene(b, source);  // validate now, so a bad drawing never becomes a scene file
+  return std::move(b.scene);
+}
+
+json import_svg_json(const std::string& path, const SvgImportOptions& o) {
+  return svg_to_scene_json(scene_json::read_text_file(path), path, o);
+}
+
+Scene parse_svg_scene(const std::string& text, const std::string& source,
+                      const SvgImportOptions& o) {
+  return to_scene(build(text, source, o), source);
+}
+
+Scene import_svg_scene(const std::string& path) {
+  return parse_svg_scene(scene_json::read_text_file(path), path);
+}
+
+}  // namespace burin
