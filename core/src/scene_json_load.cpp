@@ -23,7 +23,7 @@ constexpr std::size_t kMaxFileBytes = std::size_t(512) << 20;
 // parser would otherwise resolve silently by keeping the last one) and to bound nesting.
 class PathTracker {
  public:
-  PathTracker(const std::string& file) : file_(file) {}
+  explicit PathTracker(const std::string& file) : file_(file) {}
   bool operator()(int depth, json::parse_event_t event, json& parsed) {
     using E = json::parse_event_t;
     if (depth > kMaxNesting)
@@ -61,13 +61,25 @@ class PathTracker {
   void next_element() {
     if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
   }
+
+ public:
   std::string pointer() const {
     At at{&file_, ""};
     for (const Frame& f : frames_) at = f.object ? at / f.key : at / f.index;
     return at.path;
   }
+
+ private:
   const std::string& file_;
   std::vector<Frame> frames_;
+};
+
+// nlohmann copies its callback; this forwards to one tracker the caller can still ask.
+struct TrackerRef {
+  PathTracker* tracker;
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    return (*tracker)(depth, event, parsed);
+  }
 };
 
 std::string line_column(const std::string& text, std::size_t byte) {
@@ -91,8 +103,16 @@ std::string directory_of(const std::string& path) {
 }  // namespace
 
 json parse_text(const std::string& text, const std::string& file) {
+  PathTracker tracker(file);
   try {
-    return json::parse(text, PathTracker(file));
+    return json::parse(text, TrackerRef{&tracker});
+  } catch (const json::out_of_range& e) {
+    // A literal such as 1e999: the lexer stops before the value reaches the tracker, so the
+    // tracker still points at its key.
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    At{&file, tracker.pointer()}.fail("expected a finite number (" + what + ")");
   } catch (const json::parse_error& e) {
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
     // syntax error while parsing value - ..."; keep the part after the position.

@@ -52,6 +52,7 @@ double min_value(const ScalarGrid& g) {
 
 // The engine stores every mark point; refuse scenes that could not fit in memory.
 void check_budget(const HatchingShape& s, const At& at) {
+  if (s.spacing.values.empty()) return;
   const double spacing = min_value(s.spacing);
   const double step = s.step > 0 ? s.step : spacing;
   const double points = s.bbox.width() * s.bbox.height() / (spacing * step);
@@ -159,8 +160,10 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
       continue;
     }
     for (HatchingShape& s :
-         replay_ops(std::move(base), *ops, scene, file, (at / "ops").path, scene_dir))
+         replay_ops(std::move(base), *ops, scene, file, (at / "ops").path, scene_dir)) {
+      check_budget(s, at);  // ops may grow the bbox or refine the spacing
       scene.shapes.push_back(std::move(s));
+    }
   }
   return scene;
 }

@@ -1,0 +1,32 @@
+// Marks files: the engine's output as JSON (exactly {"burin": 1, "marks": [{"shape": "NAME",
+// "points": [[x, y, width], ...]}, ...]} in scene mm) and as an SVG picture of the canvas with
+// every mark drawn as its filled variable-width outline.
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+#include "burin/core/mark.hpp"
+#include "burin/core/scene.hpp"
+
+namespace burin {
+
+void write_marks_json(std::ostream& out, const std::vector<Mark>& marks);
+
+// Reads a marks JSON file's text; throws InputError naming `source_name` and the JSON path.
+std::vector<Mark> parse_marks_json(const std::string& text, const std::string& source_name);
+
+struct MarksSvgOptions {
+  bool show_mask = false;  // also draw every shape's mask curves (blue) and barriers (red)
+};
+
+// Canvas-sized SVG in millimetres (width="210mm" viewBox="0 0 210 297").
+void write_marks_svg(std::ostream& out, const std::vector<Mark>& marks, const Scene& scene,
+                     const MarksSvgOptions& options = {});
+
+// The closed outline of a mark: the spine offset by +-width/2 along its normals, left side
+// forward then right side back; tips of zero width meet in a point (the visible taper).
+Polyline mark_outline(const Mark& mark);
+
+}  // namespace burin

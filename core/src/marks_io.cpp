@@ -1,0 +1,161 @@
+// Marks JSON and marks SVG writers (burin/core/marks_io.hpp). Numbers are printed with a fixed
+// rule (at most 4 decimals, trailing zeros dropped) so identical marks give identical bytes.
+#include "burin/core/marks_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "burin/core/error.hpp"
+
+namespace burin {
+
+namespace {
+
+using nlohmann::json;
+
+// 0.1 µm resolution, no exponent, no "-0".
+std::string num(double v) {
+  char buf[40];
+  double r = std::round(v * 1e4) / 1e4;
+  if (r == 0) r = 0;
+  std::snprintf(buf, sizeof buf, "%.4f", r);
+  std::string s = buf;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+
+Vec2 unit(Vec2 v) {
+  const double l = length(v);
+  return l > 0 ? v * (1 / l) : Vec2{};
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& what) {
+  throw InputError(file, path, what);
+}
+
+double finite(const json& v, const std::string& file, const std::string& path) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    fail(file, path, "expected a finite number");
+  return v.get<double>();
+}
+
+void write_polyline_path(std::ostream& out, const Polyline& line, bool closed) {
+  out << "M";
+  for (std::size_t i = 0; i < line.size(); ++i)
+    out << (i ? " " : "") << num(line[i].x) << "," << num(line[i].y);
+  if (closed) out << "Z";
+}
+
+}  // namespace
+
+void write_marks_json(std::ostream& out, const std::vector<Mark>& marks) {
+  out << "{\"burin\": 1, \"marks\": [";
+  for (std::size_t m = 0; m < marks.size(); ++m) {
+    out << (m ? ",\n" : "\n") << "{\"shape\": " << json(marks[m].shape).dump() << ", \"points\": [";
+    const auto& pts = marks[m].points;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      out << (i ? ", " : "") << "[" << num(pts[i].x) << ", " << num(pts[i].y) << ", "
+          << num(pts[i].width) << "]";
+    out << "]}";
+  }
+  out << (marks.empty() ? "" : "\n") << "]}\n";
+}
+
+std::vector<Mark> parse_marks_json(const std::string& text, const std::string& file) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    fail(file, "byte " + std::to_string(e.byte), std::string("invalid JSON: ") + e.what());
+  }
+  if (!doc.is_object() || doc.size() != 2 || !doc.contains("burin") || !doc.contains("marks"))
+    fail(file, "/", "expected {\"burin\": 1, \"marks\": [...]}");
+  if (doc["burin"] != 1) fail(file, "/burin", "expected the format version 1");
+  if (!doc["marks"].is_array()) fail(file, "/marks", "expected an array");
+  std::vector<Mark> marks;
+  for (std::size_t m = 0; m < doc["marks"].size(); ++m) {
+    const json& jm = doc["marks"][m];
+    const std::string at = "/marks/" + std::to_string(m);
+    if (!jm.is_object() || jm.size() != 2 || !jm.contains("shape") || !jm["shape"].is_string() ||
+        !jm.contains("points") || !jm["points"].is_array())
+      fail(file, at, "expected {\"shape\": NAME, \"points\": [[x, y, width], ...]}");
+    Mark mark;
+    mark.shape = jm["shape"].get<std::string>();
+    for (std::size_t i = 0; i < jm["points"].size(); ++i) {
+      const json& p = jm["points"][i];
+      const std::string pat = at + "/points/" + std::to_string(i);
+      if (!p.is_array() || p.size() != 3) fail(file, pat, "expected [x, y, width]");
+      mark.points.push_back({finite(p[0], file, pat + "/0"), finite(p[1], file, pat + "/1"),
+                             finite(p[2], file, pat + "/2")});
+    }
+    marks.push_back(std::move(mark));
+  }
+  return marks;
+}
+
+Polyline mark_outline(const Mark& mark) {
+  // Drop repeated spine points: they have no tangent.
+  std::vector<MarkPoint> pts;
+  for (const MarkPoint& p : mark.points)
+    if (pts.empty() || p.x != pts.back().x || p.y != pts.back().y) pts.push_back(p);
+  Polyline left, right;
+  if (pts.size() < 2) return left;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec2 here{pts[i].x, pts[i].y};
+    const Vec2 prev = i > 0 ? Vec2{pts[i - 1].x, pts[i - 1].y} : here;
+    const Vec2 next = i + 1 < pts.size() ? Vec2{pts[i + 1].x, pts[i + 1].y} : here;
+    // Bisector of the two neighbouring segment directions; at the ends, the one segment's.
+    Vec2 t = unit(unit(here - prev) + unit(next - here));
+    if (length(t) == 0) t = unit(next - prev);
+    const Vec2 n{-t.y, t.x};
+    const double half = pts[i].width / 2;
+    left.push_back(here + n * half);
+    right.push_back(here - n * half);
+  }
+  left.insert(left.end(), right.rbegin(), right.rend());
+  return left;
+}
+
+void write_marks_svg(std::ostream& out, const std::vector<Mark>& marks, const Scene& scene,
+                     const MarksSvgOptions& options) {
+  // One colour per pen so multi-pen drawings read at a glance; pen 1 is black ink.
+  static const char* const kPenColours[] = {"#000000", "#c8102e", "#0057b8",
+                                            "#00843d", "#ff8200", "#6d2077"};
+  const std::string w = num(scene.canvas_width), h = num(scene.canvas_height);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "mm\" height=\"" << h
+      << "mm\" viewBox=\"0 0 " << w << " " << h << "\">\n"
+      << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#ffffff\"/>\n";
+  if (options.show_mask) {
+    out << "<g id=\"masks\" fill=\"none\" stroke=\"#3a7bd5\" stroke-width=\"0.2\">\n";
+    for (const HatchingShape& s : scene.shapes)
+      for (const Polyline& c : s.mask) {
+        out << "<path d=\"";
+        write_polyline_path(out, c, true);
+        out << "\"/>\n";
+      }
+    out << "</g>\n<g id=\"barriers\" fill=\"none\" stroke=\"#e03c31\" stroke-width=\"0.3\">\n";
+    for (const HatchingShape& s : scene.shapes)
+      for (const Polyline& b : s.barriers) {
+        out << "<path d=\"";
+        write_polyline_path(out, b, false);
+        out << "\"/>\n";
+      }
+    out << "</g>\n";
+  }
+  out << "<g id=\"marks\" stroke=\"none\">\n";
+  for (const Mark& m : marks) {
+    const Polyline outline = mark_outline(m);
+    if (outline.size() < 3) continue;
+    const int pen = std::max(m.pen, 1) - 1;
+    out << "<path fill=\"" << kPenColours[pen % 6] << "\" d=\"";
+    write_polyline_path(out, outline, true);
+    out << "\"/>\n";
+  }
+  out << "</g>\n</svg>\n";
+}
+
+}  // namespace burin

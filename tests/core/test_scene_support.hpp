@@ -1,0 +1,31 @@
+// Helpers for the scene-loader tests: small scenes as text, and the message of a failed load.
+#pragma once
+#include <string>
+
+#include "burin/core/error.hpp"
+#include "burin/core/scene_io.hpp"
+
+namespace burin::test {
+
+// A one-shape scene on a 200 x 200 canvas; `shape_keys` is spliced into the shape object.
+inline std::string one_shape(const std::string& shape_keys,
+                             const std::string& mask = "[[[0,0],[100,0],[100,100],[0,100]]]") {
+  return R"({"burin": 1, "canvas": {"width": 200, "height": 200}, "shapes": [{"name": "sq", "mask": )" +
+         mask + ", " + shape_keys + "}]}";
+}
+
+inline std::string simple_shape(const std::string& extra = "") {
+  return one_shape(R"("width": 0.5, "spacing": 2, "direction": 0)" + extra);
+}
+
+// The InputError message of parsing `text` as scene.json, or "" when it loads.
+inline std::string load_error(const std::string& text) {
+  try {
+    parse_scene_json(text, "scene.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace burin::test
