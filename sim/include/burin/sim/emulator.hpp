@@ -28,29 +28,29 @@ struct Faults {
 };
 
 struct EmulatorOptions {
-  long baud = 0;        // bit/s; bytes move at baud/10 bytes per second both ways; 0 = unpaced
-  double speed = 1.0;   // motion model runs at speed x real time; 0 = instant
+  long baud = 0;       // bit/s; bytes move at baud/10 bytes per second both ways; 0 = unpaced
+  double speed = 1.0;  // motion model runs at speed x real time; 0 = instant
   Faults faults;
-  std::string link_path;   // if set: symlink to device_path(), made by start, removed by stop
-  std::string png_path;    // if set: stop() writes the raster of what was drawn (.png/.svg/.pdf)
-  std::string log_path;    // if set: stop() writes the executed-move log
-  double px_per_mm = 10;   // raster resolution
+  std::string link_path;     // if set: symlink to device_path(), made by start, removed by stop
+  std::string png_path;      // if set: stop() writes the raster of what was drawn (.png/.svg/.pdf)
+  std::string log_path;      // if set: stop() writes the executed-move log
+  double px_per_mm = 10;     // raster resolution
   bool show_travel = false;  // draw pen-up travel in the raster
-  std::string paper;       // paper name in the profile; empty = profile's default_paper
+  std::string paper;         // paper name in the profile; empty = profile's default_paper
 };
 
 // Counters of what happened on the link and in the device (a consistent snapshot).
 struct EmulatorStats {
-  long lines_received = 0;    // complete lines taken from the RX buffer
-  long bytes_received = 0;    // bytes that made it into the RX buffer
-  long bytes_lost = 0;        // bytes that arrived while the RX buffer was full, dropped
-  long planner_underruns = 0; // planner ran empty mid-job (more motion arrived later); speed>0
-  long moves_executed = 0;    // motion blocks finished (arc segments count one each)
-  long errors_sent = 0;       // GRBL error:N answers / HPGL instruction errors
-  long alarms = 0;            // ALARM:N raised
-  long resets = 0;            // soft resets (0x18, --reset-at), ESC.E not included
+  long lines_received = 0;     // complete lines taken from the RX buffer
+  long bytes_received = 0;     // bytes that made it into the RX buffer
+  long bytes_lost = 0;         // bytes that arrived while the RX buffer was full, dropped
+  long planner_underruns = 0;  // planner ran empty mid-job (more motion arrived later); speed>0
+  long moves_executed = 0;     // motion blocks finished (arc segments count one each)
+  long errors_sent = 0;        // GRBL error:N answers / HPGL instruction errors
+  long alarms = 0;             // ALARM:N raised
+  long resets = 0;             // soft resets (0x18, --reset-at), ESC.E not included
   long xoff_sent = 0, xon_sent = 0;  // HPGL flow control
-  int max_planner_blocks = 0; // highest planner fill seen (GRBL: at most 15)
+  int max_planner_blocks = 0;        // highest planner fill seen (GRBL: at most 15)
   int max_rx_bytes = 0;       // highest RX buffer fill seen (at most the profile's rx_buffer)
   bool link_dropped = false;  // drop_after fired
 };

@@ -1,0 +1,68 @@
+// What a pen drew, as a picture: Cairo, paper size from the profile, each pen with its nib width
+// and colour, round caps and joins, optional pen-up travel overlay. Strokes are kept as a
+// display list and rendered on demand, so PNG, SVG and PDF come from the same strokes.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+#include "burin/gcode/penpath.hpp"
+#include "burin/gcode/profile.hpp"
+#include "burin/sim/motion.hpp"
+
+namespace burin::sim {
+
+struct RasterOptions {
+  double px_per_mm = 10;     // resolution of PNGs and of ink masks
+  bool show_travel = false;  // overlay pen-up moves as thin dashed red lines
+};
+
+class Raster {
+ public:
+  // Paper = profile.paper(paper_name), "" = the profile's default paper. Throws InputError.
+  Raster(const MachineProfile& profile, const std::string& paper_name, RasterOptions options);
+
+  // Scene mm. Consecutive draws of one pen that continue where the last ended become one
+  // polyline, so the joins are drawn round.
+  void draw(int pen, Vec2 from, Vec2 to);
+  void travel(Vec2 from, Vec2 to);
+  // Executed machine moves, mapped to the scene with burin::to_scene().
+  void add_moves(const std::vector<ExecutedMove>& moves);
+
+  // By extension: .png (at px_per_mm), .svg or .pdf (vector, mm). Atomic; throws
+  // std::runtime_error naming the path.
+  void save(const std::string& path) const;
+
+  // 1 where a pixel carries ink (any channel darker than 50% grey after compositing).
+  std::vector<std::uint8_t> ink_mask() const;
+  int width_px() const { return width_px_; }
+  int height_px() const { return height_px_; }
+  const PaperProfile& paper() const { return paper_; }
+  std::size_t stroke_count() const { return strokes_.size(); }
+
+ private:
+  struct Stroke {
+    int pen = 0;  // 0 = travel overlay
+    Polyline points;
+  };
+  void render(void* cairo_context, double scale) const;
+  void append(int pen, Vec2 from, Vec2 to);
+
+  MachineProfile profile_;
+  PaperProfile paper_;
+  RasterOptions options_;
+  int width_px_ = 0, height_px_ = 0;
+  std::vector<Stroke> strokes_;
+};
+
+// The planned pen paths drawn directly (travel between paths if options.show_travel).
+Raster render_plan(const Plan& plan, const MachineProfile& profile, const std::string& paper_name,
+                   RasterOptions options = {});
+
+// Intersection over union of two ink masks of equal size: |A and B| / |A or B|; 1 if both empty.
+// Throws std::invalid_argument if the sizes differ.
+double ink_iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
+double ink_iou(const Raster& a, const Raster& b);
+
+}  // namespace burin::sim

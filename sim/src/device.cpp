@@ -1,0 +1,36 @@
+#include "burin/sim/device.hpp"
+
+#include <memory>
+
+#include "grbl_device.hpp"
+#include "hpgl_device.hpp"
+
+namespace burin::sim {
+
+std::string Device::take_output(double now) {
+  std::string ready;
+  while (!out_.empty() && out_.front().due <= now) {
+    ready += out_.front().text;
+    out_.pop_front();
+  }
+  return ready;
+}
+
+void Device::send(std::string text, double now) {
+  out_.push_back(Pending{now + faults_.latency_ms / 1000.0, std::move(text)});
+}
+
+std::string Device::garble(const std::string& text) {
+  // Flipped bits in the payload, line terminators intact: the host sees a line it cannot parse.
+  std::string g;
+  for (char c : text) g += (c == '\r' || c == '\n') ? c : static_cast<char>(c ^ 0x5a);
+  return g;
+}
+
+std::unique_ptr<Device> make_device(const MachineProfile& profile, const Faults& faults,
+                                    double speed) {
+  if (profile.dialect == Dialect::hpgl) return std::make_unique<HpglDevice>(profile, faults, speed);
+  return std::make_unique<GrblDevice>(profile, faults, speed);
+}
+
+}  // namespace burin::sim

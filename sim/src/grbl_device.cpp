@@ -1,0 +1,338 @@
+// GRBL 1.1h protocol behaviour (serial.c, protocol.c, system.c, report.c), in simulated time.
+#include "grbl_device.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+namespace burin::sim {
+
+namespace {
+constexpr std::size_t kMaxRawLine = 1024;  // bytes kept of an over-long line (it errors anyway)
+constexpr int kMaxParserSteps = 100000;    // bounds one advance() call
+constexpr char kSoftReset = 0x18;
+
+std::string fmt3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+std::string squeeze_upper(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    if (static_cast<unsigned char>(c) > ' ')
+      o += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return o;
+}
+}  // namespace
+
+GrblDevice::GrblDevice(const MachineProfile& profile, const Faults& faults, double speed)
+    : Device(profile, faults, speed),
+      gcode_(profile_),
+      planner_(MotionSettings{kPlannerBlocks, profile.acceleration, profile.junction_deviation, 1,
+                              speed}),
+      rx_capacity_(profile.rx_buffer > 0 ? profile.rx_buffer : 128) {
+  send(kBanner, 0);
+}
+
+void GrblDevice::receive(std::string_view bytes, double now) {
+  now_ = now;
+  for (char c : bytes) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '?' || c == '!' || c == '~' || c == kSoftReset || u >= 0x80) {
+      realtime(c, now);
+      continue;
+    }
+    if (static_cast<int>(rx_.size()) >= rx_capacity_) {
+      ++stats_.bytes_lost;  // the ISR finds the ring full: the byte is gone
+      continue;
+    }
+    rx_ += c;
+    ++stats_.bytes_received;
+    stats_.max_rx_bytes = std::max(stats_.max_rx_bytes, static_cast<int>(rx_.size()));
+  }
+}
+
+void GrblDevice::realtime(char c, double now) {
+  switch (c) {
+    case '?':
+      send(status_report() + "\r\n", now);
+      break;
+    case '!':
+      if (state_ == State::idle) planner_.set_hold(true);
+      break;
+    case '~':
+      planner_.set_hold(false);
+      break;
+    case kSoftReset:
+      soft_reset(now, false);
+      break;
+    default:
+      break;  // GRBL 1.1 extended realtime bytes (overrides): accepted, not simulated
+  }
+}
+
+void GrblDevice::soft_reset(double now, bool power_glitch) {
+  const bool moving = !planner_.empty() && !planner_.held();
+  if (!power_glitch && moving && state_ == State::idle) {
+    send("ALARM:3\r\n", now);  // reset while in motion: position may be lost
+    ++stats_.alarms;
+    state_ = State::alarm;
+  }
+  planner_.clear([this](const Block& b) { on_done(b); });
+  planner_.set_hold(false);
+  rx_.clear();
+  line_.clear();
+  line_overflow_ = false;
+  pending_.clear();
+  line_waiting_ = false;
+  gcode_.reset();
+  gcode_.set_position(planner_.position());
+  if (state_ == State::critical) state_ = State::alarm;
+  if (power_glitch) state_ = State::idle;
+  ++stats_.resets;
+  send(kBanner, now);
+  if (state_ == State::alarm) send("[MSG:'$H'|'$X' to unlock]\r\n", now);
+}
+
+void GrblDevice::raise_alarm(int code, double now) {
+  planner_.clear([this](const Block& b) { on_done(b); });
+  gcode_.set_position(planner_.position());
+  pending_.clear();
+  line_waiting_ = false;
+  state_ = State::critical;
+  ++stats_.alarms;
+  send("ALARM:" + std::to_string(code) + "\r\n", now);
+  send("[MSG:Reset to continue]\r\n", now);
+}
+
+bool GrblDevice::within_travel(const Vec3& p) const {
+  constexpr double kTolerance = 1e-6;  // mm
+  auto inside = [](double v, double travel, bool flipped) {
+    return flipped ? v >= -travel - kTolerance && v <= kTolerance
+                   : v >= -kTolerance && v <= travel + kTolerance;
+  };
+  return inside(p.x, profile_.travel_x, profile_.flip_x) &&
+         inside(p.y, profile_.travel_y, profile_.flip_y);
+}
+
+void GrblDevice::on_done(const Block& b) {
+  if (b.kind != Block::Kind::move) return;
+  ++stats_.moves_executed;
+  if (b.from.x != b.to.x || b.from.y != b.to.y)
+    executed_.push_back(
+        ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
+}
+
+void GrblDevice::advance(double now) {
+  now_ = now;
+  for (int step = 0; step < kMaxParserSteps; ++step) {
+    const bool was_busy = !planner_.empty();
+    planner_.advance(now, [this](const Block& b) { on_done(b); });
+    const bool progress = run_parser(now);
+    if (was_busy && planner_.empty() && !line_waiting_ && speed_ > 0 &&
+        rx_.find_first_of("\r\n") == std::string::npos)
+      starving_ = true;
+    if (!progress) break;
+  }
+}
+
+bool GrblDevice::run_parser(double now) {
+  if (state_ == State::critical) return false;
+  if (line_waiting_) {
+    bool progress = false;
+    while (pending_next_ < pending_.size()) {
+      const Block& b = pending_[pending_next_];
+      if (b.kind == Block::Kind::dwell) {
+        if (!planner_.empty()) return progress;  // G4 synchronizes: the planner drains first
+      } else if (planner_.full()) {
+        return progress;
+      } else if (!within_travel(b.to)) {
+        raise_alarm(2, now);  // soft limit
+        return true;
+      }
+      if (b.kind == Block::Kind::move && starving_) {
+        ++stats_.planner_underruns;
+        starving_ = false;
+      }
+      planner_.push(b);
+      stats_.max_planner_blocks =
+          std::max(stats_.max_planner_blocks, static_cast<int>(planner_.size()));
+      ++pending_next_;
+      progress = true;
+    }
+    if (planner_.has_dwell()) return progress;  // ok only after the dwell
+    finish_line(now);
+    return true;
+  }
+  while (!rx_.empty()) {
+    const char c = rx_.front();
+    rx_.erase(0, 1);
+    if (c == '\n' || c == '\r') {
+      const std::string line = std::move(line_);
+      const bool overflow = line_overflow_ || line.size() >= kMaxRawLine;
+      line_.clear();
+      line_overflow_ = false;
+      if (overflow)
+        execute_line(std::string(GcodeInterpreter::kLineBufferSize, 'X'), now);
+      else
+        execute_line(line, now);
+      return true;
+    }
+    if (line_.size() < kMaxRawLine)
+      line_ += c;
+    else
+      line_overflow_ = true;
+  }
+  return false;
+}
+
+void GrblDevice::finish_line(double now) {
+  line_waiting_ = false;
+  pending_.clear();
+  pending_next_ = 0;
+  answer("ok", now);
+}
+
+void GrblDevice::answer(const std::string& text, double now) {
+  send(current_line_ == faults_.garble_at ? garble(text + "\r\n") : text + "\r\n", now);
+  if (current_line_ == faults_.drop_after) stats_.link_dropped = true;
+}
+
+void GrblDevice::execute_line(const std::string& line, double now) {
+  const long n = ++stats_.lines_received;
+  current_line_ = n;
+  if (n == faults_.reset_at) {
+    soft_reset(now, true);
+    return;
+  }
+  if (n == faults_.alarm_at) {
+    raise_alarm(faults_.alarm_code, now);
+    return;
+  }
+  auto error = [&](int code) {
+    ++stats_.errors_sent;
+    answer("error:" + std::to_string(code), now);
+  };
+  if (n == faults_.error_at) return error(faults_.error_code);
+  const std::string squeezed = squeeze_upper(line);
+  if (squeezed.size() >= GcodeInterpreter::kLineBufferSize)
+    return error(static_cast<int>(GrblStatus::overflow));
+  if (!squeezed.empty() && squeezed[0] == '$') return system_command(squeezed, now);
+  if (state_ == State::alarm && !squeezed.empty())
+    return error(static_cast<int>(GrblStatus::system_gc_lock));
+  pending_.clear();
+  const GrblStatus status = gcode_.execute(line, n, pending_);
+  if (status != GrblStatus::ok) return error(static_cast<int>(status));
+  pending_next_ = 0;
+  line_waiting_ = true;
+}
+
+void GrblDevice::system_command(const std::string& cmd, double now) {
+  auto error = [&](GrblStatus s) {
+    ++stats_.errors_sent;
+    answer("error:" + std::to_string(static_cast<int>(s)), now);
+  };
+  auto reply = [&](const std::string& text) { send(text + "\r\n", now); };
+  const bool busy = !planner_.empty();
+  if (cmd == "$") {
+    reply("[HLP:$$ $G $I $N $x=val $X $H ~ ! ? ctrl-x]");
+  } else if (cmd == "$$") {
+    if (busy) return error(GrblStatus::idle_error);
+    const MachineProfile& p = profile_;
+    const std::pair<int, double> settings[] = {
+        {0, 10},
+        {1, 25},
+        {2, 0},
+        {3, 0},
+        {4, 0},
+        {5, 0},
+        {6, 0},
+        {10, 1},
+        {11, p.junction_deviation},
+        {12, 0.002},
+        {13, 0},
+        {20, 1},
+        {21, 0},
+        {22, 1},
+        {23, 0},
+        {24, 25},
+        {25, 500},
+        {26, 250},
+        {27, 1},
+        {30, static_cast<double>(std::max(p.servo_down, p.servo_up))},
+        {31, 0},
+        {32, 0},
+        {100, 80},
+        {101, 80},
+        {102, 80},
+        {110, p.travel_feed},
+        {111, p.travel_feed},
+        {112, p.z_feed},
+        {120, p.acceleration},
+        {121, p.acceleration},
+        {122, p.acceleration},
+        {130, p.travel_x},
+        {131, p.travel_y},
+        {132, 50}};
+    for (const auto& [key, value] : settings) {
+      char b[48];
+      std::snprintf(b, sizeof b, "$%d=%g", key, value);
+      reply(b);
+    }
+  } else if (cmd == "$I") {
+    reply("[VER:1.1h.20190825:" + profile_.name + "]");
+    reply("[OPT:V," + std::to_string(kPlannerBlocks) + "," + std::to_string(rx_capacity_) + "]");
+  } else if (cmd == "$G") {
+    reply(gcode_.parser_state());
+  } else if (cmd == "$N") {
+    reply("$N0=");
+    reply("$N1=");
+  } else if (cmd == "$X") {
+    if (state_ == State::alarm) {
+      state_ = State::idle;
+      reply("[MSG:Caution: Unlocked]");
+    }
+  } else if (cmd == "$H") {
+    if (busy) return error(GrblStatus::idle_error);
+    Vec3 home = gcode_.position();
+    home.x = home.y = 0;  // homing finds the origin switches; the pen height stays
+    gcode_.set_position(home);
+    planner_.set_position(home);
+    state_ = State::idle;
+  } else if (cmd.size() > 1 && std::isdigit(static_cast<unsigned char>(cmd[1])) &&
+             cmd.find('=') != std::string::npos) {
+    // $n=value: accepted and forgotten (the profile is the source of truth).
+    const std::string value = cmd.substr(cmd.find('=') + 1);
+    char* end = nullptr;
+    std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0') return error(GrblStatus::bad_number_format);
+  } else {
+    return error(GrblStatus::invalid_statement);
+  }
+  answer("ok", now);
+}
+
+std::string GrblDevice::status_report() const {
+  const char* state = "Idle";
+  if (state_ != State::idle)
+    state = "Alarm";
+  else if (planner_.held() && !planner_.empty())
+    state = "Hold:0";
+  else if (!planner_.empty())
+    state = "Run";
+  const Vec3 p = planner_.position();
+  char fs[64];
+  std::snprintf(fs, sizeof fs, "|FS:%g,%d", planner_.feed_now(),
+                gcode_.spindle_on() ? gcode_.spindle_s() : 0);
+  return std::string("<") + state + "|MPos:" + fmt3(p.x) + "," + fmt3(p.y) + "," + fmt3(p.z) + fs +
+         ">";
+}
+
+bool GrblDevice::idle() const {
+  const bool input_done =
+      state_ == State::critical || (rx_.empty() && line_.empty() && !line_waiting_);
+  return input_done && planner_.empty() && !output_pending();
+}
+
+}  // namespace burin::sim

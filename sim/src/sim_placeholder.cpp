@@ -1,2 +1,0 @@
-// Skeleton translation unit: the simulator issue replaces it.
-namespace burin::sim {}
