@@ -1,0 +1,44 @@
+// Ordering pen paths to shorten pen-up travel: greedy nearest neighbour over a uniform grid of
+// both ends, then 2-opt and Or-opt (segments of 1..3 items, either direction) on neighbour
+// lists (nanoflann k-d tree), with don't-look bits. Items may be drawn reversed.
+//
+// Determinism: the improvement pass stops on a work budget (candidate evaluations, scaled to
+// the number of items), so the same input gives the same order on any machine. The clock cap
+// (max_seconds) is only a safety net; report->time_capped says when it fired.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+
+namespace burin {
+
+struct OrderItem {
+  Vec2 start, end;  // mm; drawn start -> end, or end -> start when reversed
+};
+struct OrderStep {
+  std::size_t item = 0;
+  bool reversed = false;
+};
+
+struct ImproveOptions {
+  double max_seconds = 1.0;                 // s, safety cap
+  std::size_t evaluations_per_item = 3000;  // work budget = this x items
+  int neighbours = 8;                       // candidate endpoints per endpoint
+};
+struct ImproveReport {
+  std::size_t two_opt_moves = 0, or_opt_moves = 0, evaluations = 0;
+  bool budget_exhausted = false, time_capped = false;
+};
+
+// Tour from `home` visiting every item once (the pen returns home at the end).
+std::vector<OrderStep> order_greedy(const std::vector<OrderItem>& items, Vec2 home);
+std::vector<OrderStep> improve_order(const std::vector<OrderItem>& items, Vec2 home,
+                                     std::vector<OrderStep> order, const ImproveOptions& options,
+                                     ImproveReport* report = nullptr);
+
+// Pen-up travel of an order: home -> first, between items, last -> home (when return_home).
+double travel_length(const std::vector<OrderItem>& items, Vec2 home,
+                     const std::vector<OrderStep>& order, bool return_home = true);
+
+}  // namespace burin

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "burin/gcode/order.hpp"
+#include "random_paths.hpp"
+
+namespace burin {
+namespace {
+
+void expect_permutation(const std::vector<OrderStep>& order, std::size_t n) {
+  std::vector<int> seen(n, 0);
+  ASSERT_EQ(order.size(), n);
+  for (const OrderStep& s : order) {
+    ASSERT_LT(s.item, n);
+    ++seen[s.item];
+  }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+}
+
+TEST(Order, GreedyVisitsEveryItemOnceAndTakesTheNearestEnd) {
+  // Three segments on a line: greedy from the origin must walk them left to right, reversing
+  // the one whose end is nearer.
+  const std::vector<OrderItem> items{{{20, 0}, {30, 0}}, {{2, 0}, {1, 0}}, {{10, 0}, {5, 0}}};
+  const auto order = order_greedy(items, {0, 0});
+  expect_permutation(order, 3);
+  EXPECT_EQ(order[0].item, 1u);
+  EXPECT_TRUE(order[0].reversed);
+  EXPECT_EQ(order[1].item, 2u);
+  EXPECT_TRUE(order[1].reversed);
+  EXPECT_EQ(order[2].item, 0u);
+  EXPECT_FALSE(order[2].reversed);
+  EXPECT_DOUBLE_EQ(travel_length(items, {0, 0}, order, false), 1 + 3 + 10);
+}
+
+TEST(Order, ImprovementShortensRandomSegmentsWellBelowGreedy) {
+  const auto items = test::random_segments(3000, 200, 280, 3, 7);
+  const auto greedy = order_greedy(items, {0, 0});
+  ImproveReport report;
+  const auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{}, &report);
+  expect_permutation(better, items.size());
+  const double g = travel_length(items, {0, 0}, greedy), b = travel_length(items, {0, 0}, better);
+  EXPECT_LT(b / g, 0.9) << "greedy " << g << " improved " << b;
+  EXPECT_GT(report.two_opt_moves + report.or_opt_moves, 0u);
+  EXPECT_FALSE(report.time_capped);
+}
+
+TEST(Order, ImprovementIsDeterministic) {
+  const auto items = test::random_segments(1500, 100, 100, 5, 11);
+  const auto greedy = order_greedy(items, {0, 0});
+  const auto a = improve_order(items, {0, 0}, greedy, ImproveOptions{});
+  const auto b = improve_order(items, {0, 0}, greedy, ImproveOptions{});
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].item, b[i].item);
+    EXPECT_EQ(a[i].reversed, b[i].reversed);
+  }
+}
+
+TEST(Order, ImprovementNeverLengthensAnyInput) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto items = test::random_segments(5 + seed * 13, 50, 50, 20, seed);
+    const auto greedy = order_greedy(items, {0, 0});
+    const auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{});
+    expect_permutation(better, items.size());
+    EXPECT_LE(travel_length(items, {0, 0}, better), travel_length(items, {0, 0}, greedy) + 1e-6)
+        << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace burin
