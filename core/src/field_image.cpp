@@ -76,3 +76,28 @@ void width_from_image(HatchingShape& shape, const GreyImage& image, double max_w
 }
 
 }  // namespace burin
+
+namespace burin {
+
+void save_grey_png(const std::string& path, const GreyImage& image) {
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height),
+      &cairo_surface_destroy);
+  cairo_surface_flush(surface.get());
+  unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  if (data == nullptr) throw std::runtime_error(path + ": cannot make an image surface");
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double dark =
+          image.darkness[std::size_t(y) * std::size_t(image.width) + std::size_t(x)];
+      const auto v = std::uint32_t(std::lround(255 * (1 - std::clamp(dark, 0.0, 1.0))));
+      const std::uint32_t px = 0xff000000u | (v << 16) | (v << 8) | v;
+      std::memcpy(data + y * stride + 4 * x, &px, 4);
+    }
+  cairo_surface_mark_dirty(surface.get());
+  if (cairo_surface_write_to_png(surface.get(), path.c_str()) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(path + ": cannot write PNG");
+}
+
+}  // namespace burin

@@ -87,6 +87,8 @@ struct GreyImage {
 // Reads a PNG with Cairo; darkness = 1 - luminance (Rec. 709) after compositing over white.
 // Throws std::runtime_error naming the file when Cairo cannot read it.
 GreyImage load_grey_png(const std::string& path);
+// Writes darkness as an 8-bit grey PNG (for tests and field pictures); throws on failure.
+void save_grey_png(const std::string& path, const GreyImage& image);
 void width_from_image(HatchingShape& shape, const GreyImage& image, double max_width,
                       double canvas_w, double canvas_h);
 

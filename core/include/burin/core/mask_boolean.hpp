@@ -13,8 +13,8 @@ namespace burin {
 std::string closed_curve_problem(const Polyline& curve);
 
 // The even-odd region of `mask` (nested curves are holes) united with / minus the region
-// inside `curve`, as non-crossing closed curves whose even-odd region is the result: outer
-// boundaries counter-clockwise on the page's y-down axes' mathematical sense, holes reversed.
+// inside `curve`, as non-crossing closed curves whose even-odd region is the result (each
+// outer boundary followed by its holes).
 // Precondition: closed_curve_problem() is "" for `curve` and every mask curve; otherwise
 // throws std::invalid_argument naming the curve.
 std::vector<Polyline> mask_union(const std::vector<Polyline>& mask, const Polyline& curve);

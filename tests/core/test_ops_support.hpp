@@ -1,0 +1,45 @@
+// Small builders shared by the operations tests.
+#pragma once
+#include <cmath>
+#include <numbers>
+
+#include "burin/core/fields.hpp"
+
+namespace burin::test {
+
+inline HatchingShape grid_shape(BBox box, int cols, int rows, double width = 0.5,
+                                double spacing = 2.0, Tensor dir = Tensor{}) {
+  HatchingShape s;
+  s.name = "s";
+  s.bbox = box;
+  s.cols = cols;
+  s.rows = rows;
+  s.width = ScalarGrid(cols, rows, width);
+  s.spacing = ScalarGrid(cols, rows, spacing);
+  s.direction = TensorGrid(cols, rows, dir);
+  s.mask = {Polyline{{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}}};
+  return s;
+}
+
+// Regular n-gon approximating a circle (vertices at angles k * 360/n degrees).
+inline Polyline circle(Vec2 c, double r, int n = 720) {
+  Polyline p;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n;
+    p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+  }
+  return p;
+}
+inline double ngon_area(double r, int n = 720) {
+  return 0.5 * n * r * r * std::sin(2 * std::numbers::pi / n);
+}
+
+// Difference of two undirected angles, in (-pi/2, pi/2].
+inline double angle_diff(double a, double b) {
+  double d = std::fmod(a - b, std::numbers::pi);
+  if (d > std::numbers::pi / 2) d -= std::numbers::pi;
+  if (d <= -std::numbers::pi / 2) d += std::numbers::pi;
+  return d;
+}
+
+}  // namespace burin::test
