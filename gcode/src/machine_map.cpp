@@ -57,4 +57,16 @@ Vec2 to_scene(Vec2 m, const MachineProfile& machine, const PaperProfile& paper) 
   return from_origin_corner(p, machine.origin, paper);  // each corner mapping is its own inverse
 }
 
+Vec2 home_in_scene(const MachineProfile& machine, const PaperProfile& paper) {
+  Vec2 zero{0, 0};
+  if (machine.dialect == Dialect::hpgl) zero = {double(paper.hpgl_x_min), double(paper.hpgl_y_min)};
+  return to_scene(zero, machine, paper);
+}
+
+Vec2 home_in_scene(const MachineProfile& machine) {
+  for (const PaperProfile& paper : machine.papers)
+    if (paper.name == machine.default_paper) return home_in_scene(machine, paper);
+  return {0, 0};
+}
+
 }  // namespace burin

@@ -20,4 +20,9 @@ Vec2 to_machine(Vec2 scene_mm, const MachineProfile& machine,
                 const PaperProfile& paper);  // mm or plotter units
 Vec2 to_scene(Vec2 machine_units, const MachineProfile& machine, const PaperProfile& paper);
 
+// Where the pen rests between plots (machine zero; HPGL: the window's lower-left corner), in
+// scene mm, for the given paper or the machine's default paper.
+Vec2 home_in_scene(const MachineProfile& machine, const PaperProfile& paper);
+Vec2 home_in_scene(const MachineProfile& machine);
+
 }  // namespace burin

@@ -1,0 +1,30 @@
+// Width with a real pen: a mark of width w(s) is drawn by n parallel passes of a nib of width p
+// (docs/planning.md). n = max(1, ceil(w_max / p)) unless fixed; pass k sits at offset
+//   o_k = (k - (n-1)/2) * (w_max - p) / (n-1)       (o_0 = 0 when n = 1)
+// along the spine's normals and is drawn only where |o_k| + p/2 <= w(s)/2. The centre pass
+// (k = floor((n-1)/2)) is drawn wherever w > 0, its offset shrinking to fit, so the taper
+// shows: outer passes drop out toward the tips. Passes are chained into serpentine pen-down
+// paths when the joining move stays inside the mark.
+#pragma once
+#include <vector>
+
+#include "burin/core/geometry.hpp"
+#include "burin/core/mark.hpp"
+
+namespace burin {
+
+int pass_count(double max_width, double nib_width, int passes_option);
+double pass_offset(int k, int n, double max_width, double nib_width);  // mm, signed
+
+// One pen-down polyline per chain, in drawing order. A mark with one point gives one
+// single-point path (a dot).
+std::vector<Polyline> mark_passes(const Mark& mark, double nib_width, int passes_option);
+
+// Polyline offset by `offset` mm along the left normals (per-vertex offsets), with the offset
+// clamped to the local radius of curvature on the inner side and loops cut out.
+Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offsets);
+
+// Douglas-Peucker; keeps the end points. If z is not empty it is thinned alongside.
+void simplify_polyline(Polyline& points, std::vector<double>* z, double tolerance);
+
+}  // namespace burin

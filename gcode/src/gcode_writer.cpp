@@ -1,0 +1,135 @@
+// GRBL G-code: G21 G90 header, servo (M3 S / M5 + G4 P) or Z-axis pen, modal words written
+// only when they change, compact numbers, every line <= 80 characters.
+#include <stdexcept>
+
+#include "burin/gcode/machine_map.hpp"
+#include "writer_fit.hpp"
+
+namespace burin {
+namespace {
+
+constexpr std::size_t kMaxLine = 80;  // GRBL's line buffer
+
+class GcodeEmitter {
+ public:
+  GcodeEmitter(const MachineProfile& m, const PaperProfile& paper) : m_(m), paper_(paper) {}
+
+  void line(std::string text, int mark) {
+    if (text.size() > kMaxLine)
+      throw std::runtime_error(std::string(writer_status_description(WriterStatus::line_too_long)) +
+                               ": " + text);
+    out_.push_back({std::move(text), mark});
+  }
+  // A move with only the words that changed; nothing at all when nothing changes.
+  void move(int mode, const Vec2* scene, const double* z, double feed, int mark) {
+    std::string words;
+    if (scene) {
+      const Vec2 p = to_machine(*scene, m_, paper_);
+      word(words, 'X', p.x, x_);
+      word(words, 'Y', p.y, y_);
+    }
+    if (z) word(words, 'Z', *z, z_);
+    if (words.empty()) return;
+    std::string text;
+    if (mode != motion_) text = mode == 0 ? "G0" : "G1", motion_ = mode;
+    text += words;
+    if (mode == 1) {
+      const std::string f = format_number(feed, 0);
+      if (f != feed_) text += " F" + f, feed_ = f;
+    }
+    if (text.front() == ' ') text.erase(0, 1);
+    line(text, mark);
+  }
+  void pen_up(int mark) {
+    if (m_.pen_lift == PenLift::z_axis) {
+      move(0, nullptr, &m_.z_up, 0, mark);
+    } else {
+      line(m_.servo_up == 0 ? "M5" : "M3 S" + std::to_string(m_.servo_up), mark);
+    }
+    dwell(m_.pen_up_delay, mark);
+  }
+  void pen_down(double z, int mark) {
+    if (m_.pen_lift == PenLift::z_axis)
+      move(1, nullptr, &z, m_.z_feed, mark);
+    else
+      line("M3 S" + std::to_string(m_.servo_down), mark);
+    dwell(m_.pen_down_delay, mark);
+  }
+  void travel(Vec2 scene, int mark) {
+    move(m_.rapid_travel ? 0 : 1, &scene, nullptr, m_.travel_feed, mark);
+  }
+  void home(int mark) {  // machine zero
+    const Vec2 h = to_scene({0, 0}, m_, paper_);
+    move(m_.rapid_travel ? 0 : 1, &h, nullptr, m_.travel_feed, mark);
+  }
+  std::vector<OutputLine> take() { return std::move(out_); }
+
+ private:
+  void dwell(double seconds, int mark) {
+    if (seconds > 0) line("G4 P" + format_number(seconds, 3), mark);
+  }
+  void word(std::string& words, char letter, double value, std::string& last) {
+    const std::string v = format_number(value, m_.decimals);
+    if (v == last) return;
+    words += ' ';
+    words += letter;
+    words += v;
+    last = v;
+  }
+
+  const MachineProfile& m_;
+  const PaperProfile& paper_;
+  std::vector<OutputLine> out_;
+  int motion_ = -1;
+  std::string x_ = "?", y_ = "?", z_ = "?", feed_ = "?";  // "?": unknown after power-up
+};
+
+}  // namespace
+
+std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine,
+                                    const std::string& paper_name) {
+  const PaperProfile& paper = paper_that_fits(plan, machine, paper_name, Dialect::grbl);
+  GcodeEmitter g(machine, paper);
+  g.line("; burin: " + machine.name + ", paper " + paper.name + ", " +
+             std::to_string(plan.paths.size()) + " pen paths",
+         -1);
+  g.line("G21", -1);
+  g.line("G90", -1);
+  g.pen_up(-1);
+  int pen = -1;
+  const bool several_pens = !plan.paths.empty() && plan.paths.front().pen != plan.paths.back().pen;
+  for (std::size_t i = 0; i < plan.paths.size(); ++i) {
+    const PenPath& p = plan.paths[i];
+    if (p.points.empty()) continue;
+    if (p.pen != pen) {
+      if (pen != -1) {
+        g.home(-1);
+        g.line("; change to pen " + std::to_string(p.pen) + " (" + machine.pen(p.pen).name +
+                   "), then resume",
+               -1);
+        g.line("M0", -1);
+      } else if (several_pens) {
+        g.line("; pen " + std::to_string(p.pen) + " (" + machine.pen(p.pen).name + ")", -1);
+      }
+      pen = p.pen;
+    }
+    const bool pressure = p.z.size() == p.points.size();
+    const double z0 = pressure ? p.z[0] : machine.z_down;
+    if (p.joined) {
+      g.move(1, &p.points[0], pressure ? &p.z[0] : nullptr, machine.draw_feed, p.mark);
+    } else {
+      g.travel(p.points[0], p.mark);
+      g.pen_down(z0, p.mark);
+    }
+    for (std::size_t k = 1; k < p.points.size(); ++k)
+      g.move(1, &p.points[k], pressure ? &p.z[k] : nullptr, machine.draw_feed, p.mark);
+    const PenPath* next = i + 1 < plan.paths.size() ? &plan.paths[i + 1] : nullptr;
+    if (next && next->joined && next->pen == p.pen) continue;
+    // A lift between two pieces of one mark belongs to that mark (its lines stay contiguous).
+    g.pen_up(next && next->mark == p.mark ? p.mark : -1);
+  }
+  g.home(-1);
+  return g.take();
+}
+
+}  // namespace burin

@@ -1,0 +1,281 @@
+#include "burin/gcode/passes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace burin {
+namespace {
+
+Vec2 normalized(Vec2 v) {
+  const double l = length(v);
+  return l > 0 ? v * (1 / l) : Vec2{0, 0};
+}
+Vec2 left_normal(Vec2 d) {
+  return {-d.y, d.x};
+}
+Vec2 lerp(Vec2 a, Vec2 b, double t) {
+  return a + (b - a) * t;
+}
+
+// The mark's spine without repeated points, with arc length per point.
+struct Spine {
+  Polyline p;
+  std::vector<double> w, s;
+};
+Spine clean_spine(const Mark& mark) {
+  Spine sp;
+  for (const MarkPoint& q : mark.points) {
+    const Vec2 v{q.x, q.y};
+    if (!sp.p.empty() && distance(sp.p.back(), v) < 1e-9) {
+      sp.w.back() = std::max(sp.w.back(), q.width);
+      continue;
+    }
+    sp.s.push_back(sp.p.empty() ? 0 : sp.s.back() + distance(sp.p.back(), v));
+    sp.p.push_back(v);
+    sp.w.push_back(std::max(0.0, q.width));
+  }
+  return sp;
+}
+
+// A drawn stretch of one pass: points plus the spine arc length and offset at its two ends.
+struct Piece {
+  Polyline points;
+  double s0 = 0, s1 = 0;
+  double o0 = 0, o1 = 0;
+};
+
+// Pass at nominal offset `o` clipped to where the width covers it.
+std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib) {
+  const std::size_t n = sp.p.size();
+  std::vector<double> offsets(n), f(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (centre) {
+      // Wherever w > 0; shrink toward the spine so the nib stays inside while it can.
+      const double room = std::max(0.0, (sp.w[i] - nib) / 2);
+      offsets[i] = std::copysign(std::min(std::abs(o), room), o);
+      f[i] = sp.w[i];
+    } else {
+      offsets[i] = o;
+      f[i] = sp.w[i] / 2 - std::abs(o) - nib / 2;
+    }
+  }
+  const Polyline q = offset_polyline(sp.p, offsets);
+  std::vector<Piece> pieces;
+  Piece cur;
+  auto close = [&] {
+    if (cur.points.size() >= 2) pieces.push_back(cur);
+    cur = Piece{};
+  };
+  auto add = [&](Vec2 v, double s, double off) {
+    if (cur.points.empty()) cur.s0 = s, cur.o0 = off;
+    if (cur.points.empty() || distance(cur.points.back(), v) > 1e-9) cur.points.push_back(v);
+    cur.s1 = s, cur.o1 = off;
+  };
+  const double eps = 1e-12;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double fa = f[i], fb = f[i + 1];
+    // The centre pass draws a segment if either end has width; others need f >= 0.
+    const bool in_a = centre ? (fa > eps || fb > eps) : fa >= -eps;
+    const bool in_b = centre ? (fa > eps || fb > eps) : fb >= -eps;
+    const auto at = [&](double t) {
+      return std::pair{lerp(q[i], q[i + 1], t), sp.s[i] + (sp.s[i + 1] - sp.s[i]) * t};
+    };
+    const double oa = offsets[i], ob = offsets[i + 1];
+    if (in_a && in_b) {
+      add(q[i], sp.s[i], oa);
+      add(q[i + 1], sp.s[i + 1], ob);
+    } else if (in_a) {
+      const double t = fa / (fa - fb);
+      add(q[i], sp.s[i], oa);
+      const auto [v, s] = at(t);
+      add(v, s, oa + (ob - oa) * t);
+      close();
+    } else if (in_b) {
+      const double t = fa / (fa - fb);
+      const auto [v, s] = at(t);
+      close();
+      add(v, s, oa + (ob - oa) * t);
+      add(q[i + 1], sp.s[i + 1], ob);
+    } else {
+      close();
+    }
+  }
+  close();
+  return pieces;
+}
+
+// How far point v lies outside the mark's outline (negative inside): distance to the spine
+// minus half the local width, over spine segments with arc length in [s_lo, s_hi].
+double outside_outline(const Spine& sp, Vec2 v, double s_lo, double s_hi) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < sp.p.size(); ++i) {
+    if (sp.s[i + 1] < s_lo || sp.s[i] > s_hi) continue;
+    const Vec2 d = sp.p[i + 1] - sp.p[i];
+    const double len2 = dot(d, d);
+    const double t = len2 > 0 ? std::clamp(dot(v - sp.p[i], d) / len2, 0.0, 1.0) : 0;
+    const double w = sp.w[i] + (sp.w[i + 1] - sp.w[i]) * t;
+    best = std::min(best, distance(v, sp.p[i] + d * t) - w / 2);
+  }
+  return best;
+}
+
+// The straight pen-down move a -> b stays inside the mark (checked at 9 points).
+bool join_inside(const Spine& sp, Vec2 a, double sa, Vec2 b, double sb, double w_max) {
+  const double lo = std::min(sa, sb) - w_max, hi = std::max(sa, sb) + w_max;
+  if (distance(a, b) > std::abs(sb - sa) + 2 * w_max) return false;  // not a local move
+  for (int k = 0; k <= 8; ++k)
+    if (outside_outline(sp, lerp(a, b, k / 8.0), lo, hi) > 1e-6) return false;
+  return true;
+}
+
+}  // namespace
+
+int pass_count(double max_width, double nib_width, int passes_option) {
+  if (passes_option > 0) return passes_option;
+  if (!(nib_width > 0) || !(max_width > nib_width)) return 1;
+  return std::max(1, int(std::ceil(max_width / nib_width - 1e-9)));
+}
+
+double pass_offset(int k, int n, double max_width, double nib_width) {
+  if (n <= 1) return 0;
+  const double spread = std::max(0.0, max_width - nib_width);
+  return (k - (n - 1) / 2.0) * spread / (n - 1);
+}
+
+Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offsets) {
+  const std::size_t n = spine.size();
+  Polyline out(n);
+  if (n < 2) {
+    if (n == 1) out[0] = spine[0];
+    return out;
+  }
+  std::vector<Vec2> dir(n - 1);
+  std::vector<double> seg(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    seg[i] = distance(spine[i], spine[i + 1]);
+    dir[i] = normalized(spine[i + 1] - spine[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 din = dir[i == 0 ? 0 : i - 1], dout = dir[i + 1 == n ? n - 2 : i];
+    Vec2 normal = normalized(left_normal(din) + left_normal(dout));
+    if (length(normal) == 0) normal = left_normal(dout);  // a full U-turn
+    double o = offsets[i];
+    // Miter: keep the offset distance from both adjacent segments (capped at 2x).
+    const double c = std::max(0.5, dot(normal, left_normal(dout)));
+    if (i > 0 && i + 1 < n) {
+      const double turn = std::acos(std::clamp(dot(din, dout), -1.0, 1.0));
+      // Radius of curvature from the turning angle and the neighbouring segments.
+      const double radius = turn > 1e-9 ? 0.5 * (seg[i - 1] + seg[i]) / turn : 1e300;
+      const bool inner = o * dot(normal, dout - din) > 0;
+      if (inner && std::abs(o) > 0.9 * radius) o = std::copysign(0.9 * radius, o);
+    }
+    out[i] = spine[i] + normal * (o / c);
+  }
+  // Cut out backward steps (the offset running against the spine): the remains of loops.
+  Polyline kept;
+  kept.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!kept.empty() && i + 1 < n) {
+      const Vec2 step = out[i] - kept.back();
+      const std::size_t j = std::min(i, n - 2);
+      if (dot(step, dir[j]) <= 0 && dot(step, dir[i == 0 ? 0 : i - 1]) <= 0) continue;
+    }
+    kept.push_back(out[i]);
+  }
+  // Keep one point per spine vertex for the caller's clipping: map dropped ones onto the kept
+  // polyline by repeating the previous kept point.
+  if (kept.size() == n) return out;
+  Polyline mapped(n);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (k < kept.size() && kept[k] == out[i])
+      mapped[i] = kept[k++];
+    else
+      mapped[i] = k ? kept[k - 1] : out[i];
+  }
+  return mapped;
+}
+
+std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_option) {
+  std::vector<Polyline> out;
+  const Spine sp = clean_spine(mark);
+  if (sp.p.empty()) return out;
+  if (sp.p.size() == 1) return {Polyline{sp.p[0]}};
+  const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
+  if (!(w_max > 0)) return {sp.p};  // no width data: the spine itself
+  const int n = pass_count(w_max, nib, passes_option);
+  const int centre = (n - 1) / 2;
+  // Pieces in pass order (one side of the mark to the other).
+  std::vector<Piece> pieces;
+  for (int k = 0; k < n; ++k)
+    for (Piece& p : clip_pass(sp, pass_offset(k, n, w_max, nib), k == centre, nib))
+      pieces.push_back(std::move(p));
+  // Serpentine: append each piece, oriented to start near the chain's end, while the joining
+  // move stays inside the mark.
+  Polyline chain;
+  double chain_s = 0;
+  for (Piece& piece : pieces) {
+    if (!chain.empty()) {
+      const bool flip = std::abs(piece.s1 - chain_s) < std::abs(piece.s0 - chain_s);
+      if (flip) {
+        std::reverse(piece.points.begin(), piece.points.end());
+        std::swap(piece.s0, piece.s1);
+      }
+      if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max)) {
+        chain.insert(chain.end(), piece.points.begin(), piece.points.end());
+        chain_s = piece.s1;
+        continue;
+      }
+      out.push_back(std::move(chain));
+      chain.clear();
+    }
+    chain = piece.points;
+    chain_s = piece.s1;
+  }
+  if (!chain.empty()) out.push_back(std::move(chain));
+  return out;
+}
+
+void simplify_polyline(Polyline& pts, std::vector<double>* z, double tolerance) {
+  const std::size_t n = pts.size();
+  if (n < 3 || !(tolerance > 0)) return;
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[n - 1] = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+  const double tol2 = tolerance * tolerance;
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Vec2 d = pts[b] - pts[a];
+    const double len2 = dot(d, d);
+    double worst = -1;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double t = len2 > 0 ? std::clamp(dot(pts[i] - pts[a], d) / len2, 0.0, 1.0) : 0;
+      const Vec2 e = pts[i] - (pts[a] + d * t);
+      // In Z-pressure mode a change of depth must survive too.
+      double err = dot(e, e);
+      if (z && !z->empty()) {
+        const double dz = (*z)[i] - ((*z)[a] + ((*z)[b] - (*z)[a]) * t);
+        err = std::max(err, dz * dz);
+      }
+      if (err > worst) worst = err, at = i;
+    }
+    if (worst > tol2) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i]) {
+      pts[w] = pts[i];
+      if (z && !z->empty()) (*z)[w] = (*z)[i];
+      ++w;
+    }
+  pts.resize(w);
+  if (z && !z->empty()) z->resize(w);
+}
+
+}  // namespace burin
