@@ -1,8 +1,131 @@
+// burin hatch SCENE -o marks.json|marks.svg: the streamline engine on a whole scene.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include "burin/core/atomic_file.hpp"
+#include "burin/core/error.hpp"
+#include "burin/core/hatch.hpp"
+#include "burin/core/marks_io.hpp"
+#include "burin/core/scene_io.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace burin::cli {
 
-// Skeleton: filled in by the issue that owns this command.
-void add_hatch_command(CLI::App& /*app*/) {}
+namespace {
+
+struct HatchArgs {
+  std::string scene, output, seeding = "neighbour";
+  double step = 0;  // mm; 0 = each shape's own
+  bool stats = false, show_mask = false, quiet = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  std::string tail = s.substr(s.size() - suffix.size());
+  for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return tail == suffix;
+}
+
+Seeding seeding_of(const std::string& name) {
+  if (name == "grid") return Seeding::grid;
+  if (name == "line") return Seeding::line;
+  return Seeding::neighbour;
+}
+
+// The loader bounds each shape's own step; a --step override gets the same memory budget.
+void check_step_budget(const Scene& scene, double step) {
+  constexpr double kMaxMarkPoints = 5e7;  // as docs/scene-format.md, "Limits"
+  if (step <= 0) return;
+  if (step < 0.01) throw InputError("--step", "", "expected at least 0.01 mm");
+  for (const HatchingShape& s : scene.shapes) {
+    if (s.spacing.values.empty()) continue;
+    const double spacing = *std::min_element(s.spacing.values.begin(), s.spacing.values.end());
+    const double points = s.bbox.width() * s.bbox.height() / (spacing * step);
+    if (points > kMaxMarkPoints)
+      throw InputError("--step", "",
+                       "step " + std::to_string(step) + " mm on shape \"" + s.name +
+                           "\" needs about " + std::to_string(long(points)) +
+                           " mark points, above the limit of 5e7");
+  }
+}
+
+void run_hatch(const HatchArgs& args) {
+  const bool svg = ends_with(args.output, ".svg");
+  if (!svg && !ends_with(args.output, ".json"))
+    throw InputError(args.output, "", "output must end in .json (marks) or .svg (picture)");
+  const Scene scene = load_scene(args.scene);
+  check_step_budget(scene, args.step);
+  HatchOptions options;
+  options.seeding = seeding_of(args.seeding);
+  options.step = args.step;
+
+  // One shape at a time, so the progress bar moves on scenes with many shapes.
+  std::vector<Mark> marks;
+  HatchStats total;
+  {
+    Progress progress("shapes", scene.shapes.size(), args.quiet);
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+      Scene one;
+      one.canvas_width = scene.canvas_width;
+      one.canvas_height = scene.canvas_height;
+      one.source = scene.source;
+      one.shapes.push_back(scene.shapes[i]);
+      HatchStats stats;
+      std::vector<Mark> part = hatch_scene(one, options, &stats);
+      for (Mark& m : part) m.shape_index = int(i);
+      marks.insert(marks.end(), std::make_move_iterator(part.begin()),
+                   std::make_move_iterator(part.end()));
+      total.marks += stats.marks;
+      total.points += stats.points;
+      total.arena_bytes = std::max(total.arena_bytes, stats.arena_bytes);
+      total.milliseconds += stats.milliseconds;
+      progress.update(i + 1, scene.shapes[i].name);
+    }
+  }
+  write_file_atomically(args.output, [&](std::ostream& out) {
+    if (svg)
+      write_marks_svg(out, marks, scene, {args.show_mask});
+    else
+      write_marks_json(out, marks);
+  });
+  if (args.stats)
+    std::printf("marks: %zu\npoints: %zu\narena bytes: %zu (largest shape)\ntime: %.1f ms\n",
+                total.marks, total.points, total.arena_bytes, total.milliseconds);
+}
+
+}  // namespace
+
+void add_hatch_command(CLI::App& app) {
+  auto args = std::make_shared<HatchArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("hatch", "Hatch a scene into marks (JSON data or SVG picture)");
+  cmd->add_option("SCENE", args->scene,
+                  "scene file: .json (docs/scene-format.md) or .svg "
+                  "drawn in Inkscape (docs/inkscape.md)")
+      ->required();
+  cmd->add_option("-o,--output", args->output,
+                  "marks file; the extension picks the format: .json or .svg")
+      ->required();
+  cmd->add_option("--seeding", args->seeding, "seed placement: grid, line or neighbour")
+      ->check(CLI::IsMember({"grid", "line", "neighbour"}))
+      ->capture_default_str();
+  cmd->add_option("--step", args->step,
+                  "integration step in mm for every shape (default: each shape's \"step\", "
+                  "else its smallest spacing)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--stats", args->stats, "print marks, points, arena bytes and time");
+  cmd->add_flag("--show-mask", args->show_mask, "SVG output: also draw mask and barrier outlines");
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress output");
+  cmd->footer(
+      "Examples:\n"
+      "  burin hatch configs/scenes/fig02-barrier.json -o marks.svg --show-mask\n"
+      "  burin hatch scene.json -o marks.json --seeding grid --stats\n"
+      "  burin hatch drawing.svg -o marks.svg --step 0.25\n"
+      "Marks JSON: {\"burin\": 1, \"marks\": [{\"shape\": NAME, \"points\": [[x, y, width], ...]}]}"
+      " in scene mm.");
+  cmd->callback([args] { run_hatch(*args); });
+}
 
 }  // namespace burin::cli

@@ -1,0 +1,114 @@
+// Marks files: the exact JSON form, a lossless round trip at 0.1 µm, and SVG outlines whose
+// width follows the marks (tapers visible).
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "burin/core/error.hpp"
+#include "burin/core/marks_io.hpp"
+
+namespace burin {
+namespace {
+
+Mark straight_mark(double width_start, double width_end) {
+  Mark m;
+  m.shape = "torso";
+  for (int i = 0; i <= 10; ++i)
+    m.points.push_back({10.0 + i, 20.0, width_start + (width_end - width_start) * i / 10.0});
+  return m;
+}
+
+TEST(MarksJson, ExactFormat) {
+  Mark m;
+  m.shape = "a \"b\"";
+  m.points = {{1, 2, 0.5}, {3.25, -4.00004, 0}};
+  std::ostringstream out;
+  write_marks_json(out, {m});
+  EXPECT_EQ(out.str(),
+            "{\"burin\": 1, \"marks\": [\n"
+            "{\"shape\": \"a \\\"b\\\"\", \"points\": [[1, 2, 0.5], [3.25, -4, 0]]}\n"
+            "]}\n");
+  std::ostringstream empty;
+  write_marks_json(empty, {});
+  EXPECT_EQ(empty.str(), "{\"burin\": 1, \"marks\": []}\n");
+}
+
+TEST(MarksJson, RoundTripKeepsShapesAndPointsToATenthOfAMicron) {
+  std::vector<Mark> marks{straight_mark(0, 0.8), straight_mark(0.3, 0.3)};
+  marks[1].shape = "cloth";
+  marks[1].points[3].y = 20.123456789;
+  std::ostringstream out;
+  write_marks_json(out, marks);
+  const std::vector<Mark> back = parse_marks_json(out.str(), "m.json");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].shape, "cloth");
+  ASSERT_EQ(back[0].points.size(), 11u);
+  for (std::size_t k = 0; k < 2; ++k)
+    for (std::size_t i = 0; i < 11; ++i) {
+      EXPECT_NEAR(back[k].points[i].x, marks[k].points[i].x, 0.5e-4);
+      EXPECT_NEAR(back[k].points[i].y, marks[k].points[i].y, 0.5e-4);
+      EXPECT_NEAR(back[k].points[i].width, marks[k].points[i].width, 0.5e-4);
+    }
+  // Same marks, same bytes.
+  std::ostringstream again;
+  write_marks_json(again, marks);
+  EXPECT_EQ(again.str(), out.str());
+}
+
+TEST(MarksJson, BadFilesNameThePlace) {
+  try {
+    parse_marks_json(R"({"burin": 1, "marks": [{"shape": "a", "points": [[1, 2]]}]})", "m.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "/marks/0/points/0");
+  }
+  EXPECT_THROW(parse_marks_json("{", "m.json"), InputError);
+  EXPECT_THROW(parse_marks_json(R"({"burin": 2, "marks": []})", "m.json"), InputError);
+}
+
+TEST(MarksOutline, OffsetsByHalfTheWidthAndTapersToAPoint) {
+  const Polyline o = mark_outline(straight_mark(0, 1.0));
+  ASSERT_EQ(o.size(), 22u);               // left side forward, right side back
+  EXPECT_EQ(o.front(), o.back());         // zero width at the start: the outline meets in a point
+  EXPECT_NEAR(o[10].y, 20 + 0.5, 1e-12);  // end of the left side: +width/2
+  EXPECT_NEAR(o[11].y, 20 - 0.5, 1e-12);  // start of the way back: -width/2
+  EXPECT_NEAR(o[5].y - o[16].y, 0.5, 1e-12);  // halfway: full width 0.5
+  // A bend keeps the offset perpendicular to the bisector.
+  Mark bent;
+  bent.points = {{0, 0, 1}, {10, 0, 1}, {10, 10, 1}};
+  const Polyline b = mark_outline(bent);
+  EXPECT_NEAR(distance(b[1], {10, 0}), 0.5, 1e-12);
+}
+
+TEST(MarksSvg, CanvasInMillimetresOnePathPerMarkAndOptionalMasks) {
+  Scene scene;
+  scene.canvas_width = 210;
+  scene.canvas_height = 297;
+  HatchingShape s;
+  s.mask = {{{0, 0}, {50, 0}, {50, 50}}};
+  s.barriers = {{{1, 1}, {2, 2}}};
+  scene.shapes.push_back(s);
+  std::vector<Mark> marks{straight_mark(0, 0.5), straight_mark(0.2, 0.2)};
+  marks[1].pen = 2;
+  for (bool show : {false, true}) {
+    std::ostringstream out;
+    write_marks_svg(out, marks, scene, {show});
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_string(out.str().c_str())) << out.str();
+    const pugi::xml_node svg = doc.child("svg");
+    EXPECT_STREQ(svg.attribute("width").value(), "210mm");
+    EXPECT_STREQ(svg.attribute("viewBox").value(), "0 0 210 297");
+    const pugi::xml_node g = svg.find_child_by_attribute("g", "id", "marks");
+    std::size_t paths = 0;
+    for (pugi::xml_node p = g.child("path"); p; p = p.next_sibling("path")) ++paths;
+    EXPECT_EQ(paths, 2u);
+    EXPECT_STRNE(g.first_child().attribute("fill").value(),
+                 g.last_child().attribute("fill").value());
+    EXPECT_EQ(bool(svg.find_child_by_attribute("g", "id", "masks")), show);
+    EXPECT_EQ(bool(svg.find_child_by_attribute("g", "id", "barriers")), show);
+  }
+}
+
+}  // namespace
+}  // namespace burin
