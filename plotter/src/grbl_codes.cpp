@@ -42,8 +42,9 @@ constexpr Entry kErrors[] = {
     {34, "A G2 or G3 arc, traced with the radius definition, had a mathematical error."},
     {35, "A G2 or G3 arc, traced with the offset definition, is missing the IJK offset word."},
     {36, "There are unused, leftover G-code words that aren't used by any command in the block."},
-    {37, "The G43.1 dynamic tool length offset command cannot apply an offset to an axis other "
-         "than its configured axis."},
+    {37,
+     "The G43.1 dynamic tool length offset command cannot apply an offset to an axis other "
+     "than its configured axis."},
     {38, "Tool number greater than max supported value."},
 };
 constexpr Entry kAlarms[] = {
@@ -66,7 +67,11 @@ const char* lookup(const Entry (&table)[N], int code, const char* fallback) {
 }
 }  // namespace
 
-const char* error_description(int code) { return lookup(kErrors, code, "unknown error"); }
-const char* alarm_description(int code) { return lookup(kAlarms, code, "unknown alarm"); }
+const char* error_description(int code) {
+  return lookup(kErrors, code, "unknown error");
+}
+const char* alarm_description(int code) {
+  return lookup(kAlarms, code, "unknown alarm");
+}
 
 }  // namespace burin::grbl

@@ -1,0 +1,33 @@
+// HPGL streaming to pen plotters (HP 7475A style, see docs/streaming.md):
+//   flow through the port (XON/XOFF or RTS/CTS: the driver stops our output when the device
+//   says so), or ESC.B polling: ask for the free buffer space and send only what fits;
+//   ESC.B is also used, in every mode, to learn how far the device has consumed the job;
+//   ESC.E (extended error) is checked once the setup lines are consumed, and at the end.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "burin/plotter/port.hpp"
+#include "burin/plotter/stream.hpp"
+
+namespace burin::plotter {
+
+enum class HpglFlow { port_flow_control, esc_b_polling };
+
+struct HpglOptions {
+  HpglFlow flow = HpglFlow::esc_b_polling;
+  int reply_timeout_ms = 3000;         // ESC.B / ESC.E must be answered within this: else dead link
+  int query_period_ms = 250;           // progress queries (ESC.B) in port flow control mode
+  int margin_bytes = 16;               // keep this much of the device buffer free (ESC.B polling)
+  int completion_timeout_ms = 600000;  // the buffer must drain within this at the end
+  std::size_t first_line = 0;          // resume: first job line to send
+  std::vector<std::string> preamble{};  // resume: setup lines (IN, IP/SC, SP, PU) sent first
+};
+
+StreamReport stream_hpgl(Port& port, const std::vector<StreamLine>& lines,
+                         const HpglOptions& options, const StreamHooks& hooks);
+
+// The HP 7475A's ESC.E numbers (0 = none), "unknown" otherwise.
+const char* hpgl_io_error_description(int code);
+
+}  // namespace burin::plotter

@@ -1,0 +1,421 @@
+#include "burin/plotter/grbl_streamer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <deque>
+
+#include "burin/plotter/grbl_codes.hpp"
+#include "reply_reader.hpp"
+
+namespace burin::plotter {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using detail::ReplyReader;
+
+constexpr int kWriteTimeoutMs = 5000;  // no flow control on GRBL: a blocked write is a dead link
+constexpr int kReadSliceMs = 20;       // longest sleep between checks of controls and polls
+constexpr int kHaltTimeoutMs = 10000;  // hold must come to a stop within this
+
+long ms_since(Clock::time_point t) {
+  return static_cast<long>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t).count());
+}
+
+bool starts_with(const std::string& s, const char* prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+bool is_banner(const std::string& line) {
+  return line.find("Grbl ") != std::string::npos;
+}
+
+// One line queued for the device. job_index -1: preamble or the final sync.
+struct Outgoing {
+  std::string text;
+  long job_index = -1;
+  bool sync = false;  // GRBL executes everything before it prior to acknowledging it
+};
+
+class GrblSession {
+ public:
+  GrblSession(Port& port, const std::vector<StreamLine>& lines, const GrblOptions& options,
+              const StreamHooks& hooks)
+      : port_(port), lines_(lines), opt_(options), hooks_(hooks), reader_(port) {
+    report_.lines_total = lines.size();
+    report_.lines_acked = report_.lines_certain = std::min(options.first_line, lines.size());
+    rx_ = options.rx_buffer;
+    blocks_ = options.planner_blocks;
+  }
+
+  StreamReport run() {
+    const auto start = Clock::now();
+    if (connect()) stream();
+    report_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    report_.rx_buffer = static_cast<std::size_t>(rx_);
+    return report_;
+  }
+
+ private:
+  void log(const std::string& s) {
+    if (hooks_.on_log) hooks_.on_log(s);
+  }
+
+  bool stop(StreamStatus status, std::string message) {
+    report_.status = status;
+    report_.message = std::move(message);
+    return false;
+  }
+
+  bool port_failed(PortStatus s) {
+    return stop(
+        s == PortStatus::disconnected ? StreamStatus::disconnected : StreamStatus::port_error,
+        std::string(port_status_description(s)) + ": " + port_.last_error());
+  }
+
+  bool send(const std::string& bytes) {
+    const PortStatus s = port_.write(bytes, kWriteTimeoutMs);
+    return s == PortStatus::ok || port_failed(s);
+  }
+
+  // --- connect --------------------------------------------------------------------------
+  bool connect() {
+    port_.flush();
+    if (!send("\x18")) return false;
+    const auto deadline = Clock::now() + std::chrono::milliseconds(opt_.banner_timeout_ms);
+    bool banner = false;
+    while (!banner) {
+      const long left = -ms_since(deadline);
+      if (left <= 0)
+        return stop(StreamStatus::connect_failed,
+                    "no GRBL banner within " + std::to_string(opt_.banner_timeout_ms) +
+                        " ms after a soft reset (is it a GRBL device, at this baud rate?)");
+      std::string line;
+      const PortStatus s = reader_.next_line(static_cast<int>(left), &line);
+      if (s == PortStatus::timeout) continue;
+      if (s != PortStatus::ok) return port_failed(s);
+      if (is_banner(line)) {
+        banner = true;
+        log("device: " + line);
+      }
+    }
+    if (!send("$I\n")) return false;
+    for (;;) {
+      std::string line;
+      const PortStatus s = reader_.next_line(2000, &line);
+      if (s == PortStatus::timeout) {
+        log("no reply to $I; assuming RX buffer " + std::to_string(rx_) + " bytes");
+        break;
+      }
+      if (s != PortStatus::ok) return port_failed(s);
+      if (starts_with(line, "[MSG:") && line.find("unlock") != std::string::npos) locked_ = true;
+      if (parse_grbl_opt(line, &blocks_, &rx_))
+        log("device: planner " + std::to_string(blocks_) + " blocks, RX buffer " +
+            std::to_string(rx_) + " bytes");
+      if (line == "ok" || starts_with(line, "error:")) break;
+    }
+    if (locked_)
+      return stop(StreamStatus::alarm,
+                  "the device is in alarm lock after reset; home it ($H) or unlock it ($X) "
+                  "first");
+    return true;
+  }
+
+  // --- streaming ------------------------------------------------------------------------
+  void build_queue() {
+    for (const std::string& p : opt_.preamble) queue_.push_back({p, -1, grbl_line_synchronises(p)});
+    for (std::size_t i = opt_.first_line; i < lines_.size(); ++i)
+      queue_.push_back(
+          {lines_[i].text, static_cast<long>(i), grbl_line_synchronises(lines_[i].text)});
+    queue_.push_back({"G4 P0", -1, true});  // final sync: its ok means everything was drawn
+  }
+
+  void stream() {
+    build_queue();
+    std::size_t next = 0;
+    last_poll_ = Clock::now();
+    std::string batch;
+    for (;;) {
+      if (!handle_control()) return;
+      batch.clear();
+      while (!paused_ && next < queue_.size()) {
+        const std::size_t len = queue_[next].text.size() + 1;
+        const bool room = opt_.protocol == GrblProtocol::send_response
+                              ? inflight_.empty()
+                              : inflight_.empty() || inflight_bytes_ + len <= std::size_t(rx_);
+        if (!room) break;
+        batch += queue_[next].text;
+        batch += '\n';
+        inflight_.push_back(next);
+        inflight_bytes_ += len;
+        if (queue_[next].job_index >= 0) report_.bytes_sent += len;
+        ++next;
+      }
+      if (!batch.empty() && !send(batch)) return;
+      if (next == queue_.size() && inflight_.empty()) break;
+      if (!service(kReadSliceMs)) return;
+    }
+    wait_for_idle();
+  }
+
+  // Status poll, read, dispatch, dead-link check. false once the job has to stop.
+  bool service(int wait_ms) {
+    if (ms_since(last_poll_) >= opt_.status_period_ms) {
+      if (!send("?")) return false;
+      last_poll_ = Clock::now();
+    }
+    const PortStatus s = reader_.pump(wait_ms);
+    if (s != PortStatus::ok && s != PortStatus::timeout) return port_failed(s);
+    while (reader_.has_line())
+      if (!dispatch(reader_.pop_line())) return false;
+    if (ms_since(reader_.last_byte()) > opt_.dead_link_ms)
+      return stop(StreamStatus::no_response,
+                  "no reply from the device for " + std::to_string(opt_.dead_link_ms) +
+                      " ms despite status polls: the link is dead" + where());
+    return true;
+  }
+
+  std::string where() const {
+    if (inflight_.empty()) return "";
+    const Outgoing& o = queue_[inflight_.front()];
+    return o.job_index >= 0 ? " (waiting for line " + std::to_string(o.job_index + 1) + ")" : "";
+  }
+
+  void acknowledge() {
+    const Outgoing& o = queue_[inflight_.front()];
+    inflight_bytes_ -= o.text.size() + 1;
+    inflight_.pop_front();
+    std::size_t acked = report_.lines_acked, certain = report_.lines_certain;
+    if (o.job_index >= 0) acked = static_cast<std::size_t>(o.job_index) + 1;
+    if (o.sync) {
+      certain = acked;
+    } else {
+      // An ok means parsed into the planner, not drawn: up to `blocks` acknowledged lines may
+      // still be queued, plus the one executing.
+      const std::size_t window = static_cast<std::size_t>(blocks_) + 1;
+      if (acked > window + opt_.first_line) certain = std::max(certain, acked - window);
+    }
+    update_counts(acked, certain);
+  }
+
+  void update_counts(std::size_t acked, std::size_t certain) {
+    if (acked == report_.lines_acked && certain == report_.lines_certain) return;
+    report_.lines_acked = acked;
+    report_.lines_certain = certain;
+    if (hooks_.on_progress) hooks_.on_progress(acked, certain);
+  }
+
+  bool dispatch(const std::string& line) {
+    if (line == "ok") {
+      if (inflight_.empty()) return true;  // e.g. the ok of a line sent before a reset
+      acknowledge();
+      return true;
+    }
+    if (starts_with(line, "error:")) return on_error(std::atoi(line.c_str() + 6));
+    if (starts_with(line, "ALARM:")) {
+      const int code = std::atoi(line.c_str() + 6);
+      report_.device_code = code;
+      return stop(StreamStatus::alarm, "ALARM:" + std::to_string(code) + " " +
+                                           grbl::alarm_description(code) + where() +
+                                           "; unlock with $X after checking the machine");
+    }
+    if (is_banner(line))
+      return stop(StreamStatus::device_reset, "the device restarted mid-job (\"" + line +
+                                                  "\"): everything in flight is lost" + where());
+    if (starts_with(line, "<")) {
+      on_status(line);
+      return true;
+    }
+    if (starts_with(line, "[")) {
+      log("device: " + line);
+      return true;
+    }
+    return stop(StreamStatus::garbled_reply, "unrecognised reply \"" + detail::printable(line) +
+                                                 "\"" + where() +
+                                                 ": acknowledgements can no longer be counted");
+  }
+
+  bool on_error(int code) {
+    if (inflight_.empty()) return true;
+    const Outgoing& o = queue_[inflight_.front()];
+    const std::string text = o.text;
+    const long index = o.job_index;
+    const std::string what =
+        "error:" + std::to_string(code) + " " + grbl::error_description(code) + " at " +
+        (index >= 0 ? "line " + std::to_string(index + 1) : std::string("a setup line")) + ": " +
+        text;
+    if (opt_.on_error == ErrorPolicy::skip) {
+      ++report_.errors_skipped;
+      log(what + " (skipped: --on-error continue)");
+      acknowledge();
+      return true;
+    }
+    report_.device_code = code;
+    report_.failed_line = index;
+    report_.failed_text = text;
+    inflight_bytes_ -= text.size() + 1;
+    inflight_.pop_front();
+    stop(StreamStatus::device_error, what);
+    halt();
+    return false;
+  }
+
+  void on_status(const std::string& line) {
+    const std::size_t bar = line.find_first_of("|>");
+    state_ = line.substr(1, bar == std::string::npos ? std::string::npos : bar - 1);
+    // Bf:<free planner blocks>,<free rx bytes>: an idle device with a free planner has
+    // executed everything it acknowledged.
+    const std::size_t bf = line.find("Bf:");
+    if (bf != std::string::npos && starts_with(state_, "Idle") &&
+        std::atoi(line.c_str() + bf + 3) >= blocks_)
+      update_counts(report_.lines_acked, report_.lines_acked);
+  }
+
+  // --- control --------------------------------------------------------------------------
+  bool handle_control() {
+    if (!hooks_.poll_control) return true;
+    switch (hooks_.poll_control()) {
+      case ControlRequest::pause:
+        if (!paused_) {
+          log("feed hold (!)");
+          paused_ = true;
+          return send("!");
+        }
+        return true;
+      case ControlRequest::resume:
+        if (paused_) {
+          log("cycle start (~)");
+          paused_ = false;
+          return send("~");
+        }
+        return true;
+      case ControlRequest::abort:
+        stop(StreamStatus::aborted, "aborted by the user" + where());
+        halt();
+        return false;
+      case ControlRequest::none:
+        break;
+    }
+    return true;
+  }
+
+  // Waits (bounded) until a status reply satisfies done(). Keeps reading; false on failure.
+  template <class Done>
+  bool await_state(int timeout_ms, Done done) {
+    const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+    state_.clear();
+    while (Clock::now() < deadline) {
+      if (ms_since(last_poll_) >= opt_.status_period_ms) {
+        if (port_.write("?", kWriteTimeoutMs) != PortStatus::ok) return false;
+        last_poll_ = Clock::now();
+      }
+      const PortStatus s = reader_.pump(kReadSliceMs);
+      if (s != PortStatus::ok && s != PortStatus::timeout) return false;
+      while (reader_.has_line()) {
+        const std::string line = reader_.pop_line();
+        if (starts_with(line, "<")) on_status(line);
+        if (done(line)) return true;
+      }
+    }
+    return false;
+  }
+
+  // Feed hold, wait for the stop, soft reset, pen up. The report's status is already set;
+  // this only adds what happened to the message. Everything in flight is discarded.
+  void halt() {
+    port_.write("!", kWriteTimeoutMs);
+    const bool held = await_state(kHaltTimeoutMs, [&](const std::string&) {
+      return starts_with(state_, "Hold:0") || starts_with(state_, "Idle") ||
+             starts_with(state_, "Alarm");
+    });
+    port_.write("\x18", kWriteTimeoutMs);
+    inflight_.clear();
+    inflight_bytes_ = 0;
+    bool alarm = false;
+    const bool reset = await_state(opt_.banner_timeout_ms, [&](const std::string& line) {
+      if (starts_with(line, "ALARM:") || line.find("unlock") != std::string::npos) alarm = true;
+      return is_banner(line);
+    });
+    // A reset while still moving costs GRBL its position (ALARM:3): then unlock to lift.
+    reader_.clear();
+    if (alarm) port_.write("$X\n", kWriteTimeoutMs);
+    port_.write(opt_.pen_up + "\n", kWriteTimeoutMs);
+    int oks_expected = alarm ? 2 : 1;
+    const bool lifted = await_state(opt_.dead_link_ms, [&](const std::string& line) {
+      return (line == "ok" || starts_with(line, "error:")) && --oks_expected == 0;
+    });
+    report_.message += held && reset ? "; device halted (feed hold, soft reset)"
+                                     : "; could not confirm the device halted";
+    report_.message += lifted ? ", pen lifted" : ", pen lift not confirmed";
+  }
+
+  void wait_for_idle() {
+    const bool idle = await_state(kHaltTimeoutMs,
+                                  [&](const std::string&) { return starts_with(state_, "Idle"); });
+    if (!idle && report_.status == StreamStatus::ok) {
+      stop(StreamStatus::no_response, "all lines acknowledged but the device never reported Idle");
+      return;
+    }
+    update_counts(report_.lines_acked, report_.lines_acked);
+  }
+
+  Port& port_;
+  const std::vector<StreamLine>& lines_;
+  const GrblOptions& opt_;
+  const StreamHooks& hooks_;
+  ReplyReader reader_;
+  StreamReport report_;
+  int rx_, blocks_;
+  bool locked_ = false, paused_ = false;
+  std::string state_;
+  std::vector<Outgoing> queue_;
+  std::deque<std::size_t> inflight_;  // indices into queue_, oldest first
+  std::size_t inflight_bytes_ = 0;
+  Clock::time_point last_poll_;
+};
+
+}  // namespace
+
+bool grbl_line_synchronises(const std::string& line) {
+  std::string up;
+  for (const char c : line)
+    if (c != ' ') up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const auto word = [&](const char* w) {
+    const std::size_t n = std::char_traits<char>::length(w);
+    for (std::size_t p = up.find(w); p != std::string::npos; p = up.find(w, p + 1)) {
+      const bool left_ok = p == 0 || !std::isdigit(static_cast<unsigned char>(up[p - 1]));
+      const char after = p + n < up.size() ? up[p + n] : '\0';
+      if (left_ok && !std::isdigit(static_cast<unsigned char>(after)) && after != '.') return true;
+    }
+    return false;
+  };
+  // G4 dwell, M0/M1/M2/M30 program flow and M3/M4/M5 spindle changes synchronise in GRBL
+  // (protocol_buffer_synchronize) before their ok; in laser mode M3-M5 do not, so a profile
+  // for a laser should keep the pen delays (G4) that follow them.
+  return word("G4") || word("M0") || word("M00") || word("M1") || word("M2") || word("M30") ||
+         word("M3") || word("M4") || word("M5") || word("M03") || word("M05");
+}
+
+bool parse_grbl_opt(const std::string& line, int* blocks, int* rx) {
+  if (!starts_with(line, "[OPT:")) return false;
+  const std::size_t c1 = line.find(',');
+  if (c1 == std::string::npos) return false;
+  const std::size_t c2 = line.find(',', c1 + 1);
+  if (c2 == std::string::npos) return false;
+  const int b = std::atoi(line.c_str() + c1 + 1);
+  const int r = std::atoi(line.c_str() + c2 + 1);
+  if (b <= 0 || r <= 0) return false;
+  *blocks = b;
+  *rx = r;
+  return true;
+}
+
+StreamReport stream_grbl(Port& port, const std::vector<StreamLine>& lines,
+                         const GrblOptions& options, const StreamHooks& hooks) {
+  return GrblSession(port, lines, options, hooks).run();
+}
+
+}  // namespace burin::plotter

@@ -1,0 +1,293 @@
+#include "burin/plotter/hpgl_streamer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+
+#include "reply_reader.hpp"
+
+namespace burin::plotter {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWriteSliceMs = 200;  // a write waits for XON in slices, checking the controls
+
+long ms_since(Clock::time_point t) {
+  return static_cast<long>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - t).count());
+}
+
+struct Outgoing {
+  std::string bytes;  // text + '\n'
+  long job_index = -1;
+};
+
+class HpglSession {
+ public:
+  HpglSession(Port& port, const std::vector<StreamLine>& lines, const HpglOptions& options,
+              const StreamHooks& hooks)
+      : port_(port), lines_(lines), opt_(options), hooks_(hooks), reader_(port) {
+    report_.lines_total = lines.size();
+    report_.lines_acked = report_.lines_certain = std::min(options.first_line, lines.size());
+  }
+
+  StreamReport run() {
+    const auto start = Clock::now();
+    build_queue();
+    if (connect() && send_setup() && send_job()) finish();
+    report_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    report_.rx_buffer = static_cast<std::size_t>(total_space_ > 0 ? total_space_ : 0);
+    return report_;
+  }
+
+ private:
+  void log(const std::string& s) {
+    if (hooks_.on_log) hooks_.on_log(s);
+  }
+  bool stop(StreamStatus status, std::string message) {
+    report_.status = status;
+    report_.message = std::move(message);
+    return false;
+  }
+  bool port_failed(PortStatus s) {
+    return stop(
+        s == PortStatus::disconnected ? StreamStatus::disconnected : StreamStatus::port_error,
+        std::string(port_status_description(s)) + ": " + port_.last_error());
+  }
+
+  void build_queue() {
+    for (const std::string& p : opt_.preamble) queue_.push_back({p + "\n", -1});
+    setup_end_ = queue_.size();
+    bool in_setup = opt_.preamble.empty();
+    for (std::size_t i = opt_.first_line; i < lines_.size(); ++i) {
+      if (in_setup && lines_[i].mark >= 0) in_setup = false;
+      queue_.push_back({lines_[i].text + "\n", static_cast<long>(i)});
+      if (in_setup) setup_end_ = queue_.size();
+    }
+  }
+
+  // Device control instruction with a numeric reply ("<n>\r"). false on failure (report set).
+  bool query(const char* instruction, long* value) {
+    const std::size_t written_before = written_;
+    const PortStatus w = port_.write(instruction, opt_.reply_timeout_ms);
+    if (w != PortStatus::ok) return port_failed(w);
+    std::string line;
+    const PortStatus r = reader_.next_line(opt_.reply_timeout_ms, &line);
+    if (r == PortStatus::timeout)
+      return stop(StreamStatus::no_response,
+                  std::string("no answer to ESC") + (instruction + 1) + " within " +
+                      std::to_string(opt_.reply_timeout_ms) + " ms: the link is dead");
+    if (r != PortStatus::ok) return port_failed(r);
+    char* end = nullptr;
+    *value = std::strtol(line.c_str(), &end, 10);
+    if (end == line.c_str() || *end != '\0')
+      return stop(StreamStatus::garbled_reply, "unrecognised reply \"" + detail::printable(line) +
+                                                   "\" to ESC" + (instruction + 1));
+    last_query_written_ = written_before;
+    return true;
+  }
+
+  // ESC.B: free buffer space. Everything written before the query has reached the device, so
+  // what it has consumed is what we wrote then minus what still sits in its buffer.
+  bool query_space(long* free_bytes) {
+    if (!query("\x1b.B", free_bytes)) return false;
+    last_free_ = *free_bytes;
+    if (total_space_ > 0) {
+      const long used = std::max(0L, total_space_ - *free_bytes);
+      const long consumed = static_cast<long>(last_query_written_) - used;
+      account(consumed > 0 ? static_cast<std::size_t>(consumed) : 0);
+    }
+    return true;
+  }
+
+  bool check_errors(const std::string& when) {
+    long code = 0;
+    if (!query("\x1b.E", &code)) return false;
+    if (code == 0) return true;
+    report_.device_code = static_cast<int>(code);
+    return stop(StreamStatus::device_error,
+                "the plotter reports error " + std::to_string(code) + " (" +
+                    hpgl_io_error_description(static_cast<int>(code)) + ") " + when);
+  }
+
+  // Lines whose bytes the device has consumed count as acknowledged; all but the last one
+  // (the plotter may still be drawing it) as executed.
+  void account(std::size_t consumed_bytes) {
+    std::size_t acked = report_.lines_acked, offset = 0;
+    long last_job_index = -1;
+    for (const Outgoing& o : queue_) {
+      offset += o.bytes.size();
+      if (offset > consumed_bytes) break;
+      if (o.job_index >= 0) last_job_index = o.job_index;
+    }
+    if (last_job_index >= 0) acked = std::max(acked, static_cast<std::size_t>(last_job_index) + 1);
+    const std::size_t certain = std::max(report_.lines_certain, acked > 0 ? acked - 1 : 0);
+    if (acked == report_.lines_acked && certain == report_.lines_certain) return;
+    report_.lines_acked = acked;
+    report_.lines_certain = certain;
+    if (hooks_.on_progress) hooks_.on_progress(acked, certain);
+  }
+
+  bool connect() {
+    port_.flush();
+    long free_bytes = 0;
+    if (query_space(&free_bytes)) {
+      total_space_ = free_bytes;
+      log("plotter buffer: " + std::to_string(free_bytes) + " bytes free");
+      return true;
+    }
+    if (report_.status != StreamStatus::no_response) return false;  // hang-up, garbage
+    if (opt_.flow == HpglFlow::esc_b_polling) {
+      report_.status = StreamStatus::connect_failed;
+      report_.message = "ESC.B polling needs a plotter that answers ESC.B: " + report_.message;
+      return false;
+    }
+    log("no answer to ESC.B: streaming on port flow control alone, without progress queries");
+    report_.status = StreamStatus::ok;
+    report_.message.clear();
+    accounting_ = false;
+    return true;
+  }
+
+  bool wait_until_empty(int timeout_ms) {
+    if (!accounting_) return true;
+    const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      long free_bytes = 0;
+      if (!query_space(&free_bytes)) return false;
+      if (free_bytes >= total_space_) return true;
+      if (Clock::now() > deadline)
+        return stop(StreamStatus::no_response, "the plotter's buffer did not drain");
+      if (!poll_controls()) return false;
+      reader_.pump(std::min(50, opt_.query_period_ms));  // pause between polls
+    }
+  }
+
+  bool send_setup() {
+    for (std::size_t i = 0; i < setup_end_; ++i)
+      if (!send(i)) return false;
+    next_ = setup_end_;
+    return wait_until_empty(opt_.reply_timeout_ms * 4) && check_errors("after the setup lines");
+  }
+
+  bool send(std::size_t index) {
+    const Outgoing& o = queue_[index];
+    if (opt_.flow == HpglFlow::esc_b_polling) {
+      const long need = static_cast<long>(o.bytes.size()) + opt_.margin_bytes;
+      while (last_free_ - static_cast<long>(written_ - last_query_written_) < need) {
+        long free_bytes = 0;
+        if (!query_space(&free_bytes)) return false;
+        if (free_bytes < need && !poll_controls()) return false;
+      }
+    }
+    // With XON/XOFF or RTS/CTS a write can wait a long time (the plotter is drawing): wait in
+    // slices so pause and abort stay responsive; a hang-up ends the wait at once.
+    std::size_t done = 0;
+    while (done < o.bytes.size()) {
+      const PortStatus w = port_.write(std::string_view(o.bytes).substr(done, 1), kWriteSliceMs);
+      if (w == PortStatus::ok) {
+        ++done;
+        ++written_;
+        if (o.job_index >= 0) ++report_.bytes_sent;
+        continue;
+      }
+      if (w != PortStatus::timeout) return port_failed(w);
+      if (!poll_controls()) return false;
+    }
+    return true;
+  }
+
+  bool send_job() {
+    auto last_query = Clock::now();
+    for (; next_ < queue_.size(); ++next_) {
+      if (!poll_controls() || !send(next_)) return false;
+      if (ms_since(last_query) >= opt_.query_period_ms) {
+        last_query = Clock::now();
+        long free_bytes = 0;
+        if (accounting_ && !query_space(&free_bytes)) return false;
+        const long at = queue_[next_].job_index;
+        if (accounting_ && !check_errors("by line " + std::to_string(at + 1))) return false;
+      }
+    }
+    return true;
+  }
+
+  void finish() {
+    if (!wait_until_empty(opt_.completion_timeout_ms)) return;
+    if (accounting_ && !check_errors("at the end of the job")) return;
+    report_.lines_acked = report_.lines_certain = lines_.size();
+    if (hooks_.on_progress) hooks_.on_progress(lines_.size(), lines_.size());
+  }
+
+  // Pause: stop sending (HPGL has no feed hold; the plotter finishes what it holds).
+  // Abort: ESC.K discards the plotter's buffer, then the pen goes up.
+  bool poll_controls() {
+    if (!hooks_.poll_control) return true;
+    for (;;) {
+      const ControlRequest r = hooks_.poll_control();
+      if (r == ControlRequest::pause && !paused_) log("paused: no more lines sent");
+      if (r == ControlRequest::pause) paused_ = true;
+      if (r == ControlRequest::resume) paused_ = false;
+      if (r == ControlRequest::abort) {
+        port_.flush();
+        port_.write("\x1b.K", 1000);
+        port_.write("PU;\n", 1000);
+        return stop(StreamStatus::aborted,
+                    "aborted by the user; plotter buffer discarded (ESC.K), pen lifted");
+      }
+      if (!paused_) return true;
+      const PortStatus s = reader_.pump(100);
+      if (s != PortStatus::ok && s != PortStatus::timeout) return port_failed(s);
+    }
+  }
+
+  Port& port_;
+  const std::vector<StreamLine>& lines_;
+  const HpglOptions& opt_;
+  const StreamHooks& hooks_;
+  detail::ReplyReader reader_;
+  StreamReport report_;
+  std::vector<Outgoing> queue_;
+  std::size_t setup_end_ = 0, next_ = 0;
+  std::size_t written_ = 0;             // bytes of the queue written so far
+  std::size_t last_query_written_ = 0;  // written_ when the last query went out
+  long total_space_ = 0;                // device buffer size (ESC.B on an empty buffer)
+  long last_free_ = 0;                  // last ESC.B answer
+  bool accounting_ = true, paused_ = false;
+};
+
+struct ErrorText {
+  int code;
+  const char* text;
+};
+// HP 7475A Interfacing and Programming Manual, ESC.E (output extended error).
+constexpr ErrorText kIoErrors[] = {
+    {0, "no I/O error"},
+    {10, "output instruction received while another output instruction is executing"},
+    {11,
+     "invalid byte received after first two characters, ESC., in a device control "
+     "instruction"},
+    {12, "invalid byte received while parsing a device control instruction"},
+    {13, "parameter out of range"},
+    {14, "too many parameters received"},
+    {15, "framing error, parity error, or overrun error"},
+    {16, "input buffer has overflowed"},
+};
+
+}  // namespace
+
+const char* hpgl_io_error_description(int code) {
+  for (const ErrorText& e : kIoErrors)
+    if (e.code == code) return e.text;
+  return "unknown I/O error";
+}
+
+StreamReport stream_hpgl(Port& port, const std::vector<StreamLine>& lines,
+                         const HpglOptions& options, const StreamHooks& hooks) {
+  return HpglSession(port, lines, options, hooks).run();
+}
+
+}  // namespace burin::plotter

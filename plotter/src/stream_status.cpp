@@ -1,0 +1,30 @@
+#include "burin/plotter/stream.hpp"
+
+namespace burin::plotter {
+
+namespace {
+struct StatusText {
+  StreamStatus status;
+  const char* text;
+};
+constexpr StatusText kTexts[] = {
+    {StreamStatus::ok, "job complete"},
+    {StreamStatus::device_error, "the device rejected a line"},
+    {StreamStatus::alarm, "the device raised an alarm and stopped"},
+    {StreamStatus::device_reset, "the device restarted mid-job; lines in flight were lost"},
+    {StreamStatus::disconnected, "the device was disconnected"},
+    {StreamStatus::no_response, "the device stopped answering (dead link)"},
+    {StreamStatus::garbled_reply, "the device sent a reply outside the protocol"},
+    {StreamStatus::aborted, "aborted by the user"},
+    {StreamStatus::connect_failed, "could not connect to the device"},
+    {StreamStatus::port_error, "serial port failure"},
+};
+}  // namespace
+
+const char* stream_status_description(StreamStatus status) {
+  for (const StatusText& t : kTexts)
+    if (t.status == status) return t.text;
+  return "unknown stream status";
+}
+
+}  // namespace burin::plotter

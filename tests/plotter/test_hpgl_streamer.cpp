@@ -1,0 +1,103 @@
+// HPGL streaming: ESC.B polling and XON/XOFF, ESC.E checks, against a device on a real pty.
+#include <gtest/gtest.h>
+
+#include "burin/plotter/hpgl_streamer.hpp"
+#include "fake_devices.hpp"
+
+namespace bp = burin::plotter;
+using burin::test::FakeHpgl;
+using burin::test::HpglConfig;
+
+namespace {
+std::vector<bp::StreamLine> hpgl_job(int marks) {
+  std::vector<bp::StreamLine> lines = {{"IN;", -1}, {"SP1;", -1}};
+  for (int m = 0; m < marks; ++m) {
+    lines.push_back({"PU" + std::to_string(m * 40) + "," + std::to_string(m * 13) + ";", m});
+    lines.push_back({"PD" + std::to_string(m * 40 + 400) + "," + std::to_string(m * 13) + "," +
+                         std::to_string(m * 40 + 400) + "," + std::to_string(m * 13 + 400) + ";",
+                     m});
+  }
+  lines.push_back({"PU;", -1});
+  lines.push_back({"SP0;", -1});
+  return lines;
+}
+
+std::string joined(const std::vector<bp::StreamLine>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l.text + "\n";
+  return s;
+}
+
+bp::StreamReport stream(FakeHpgl& device, const std::vector<bp::StreamLine>& lines,
+                        bp::PortFlow flow, bp::HpglOptions options) {
+  bp::OpenResult r = bp::open_port({device.path(), 9600, flow});
+  EXPECT_EQ(r.status, bp::PortStatus::ok) << r.message;
+  if (!r.port) return {};
+  return bp::stream_hpgl(*r.port, lines, options, {});
+}
+}  // namespace
+
+TEST(HpglStreamer, EscBPollingNeverOverflowsTheBuffer) {
+  FakeHpgl device({.buffer = 256, .byte_us = 100});
+  const auto lines = hpgl_job(60);
+  const bp::StreamReport r =
+      stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+  ASSERT_EQ(r.status, bp::StreamStatus::ok) << r.message;
+  EXPECT_EQ(device.consumed(), joined(lines));
+  EXPECT_EQ(device.overflows(), 0);
+  EXPECT_GT(device.esc_b_queries(), 5);
+  EXPECT_EQ(r.rx_buffer, 256u);
+  EXPECT_EQ(r.lines_certain, lines.size());
+}
+
+TEST(HpglStreamer, XonXoffThroughThePortStopsTheHost) {
+  FakeHpgl device({.buffer = 256, .byte_us = 100, .xon_xoff = true});
+  const auto lines = hpgl_job(60);
+  const bp::StreamReport r =
+      stream(device, lines, bp::PortFlow::xon_xoff, {.flow = bp::HpglFlow::port_flow_control});
+  ASSERT_EQ(r.status, bp::StreamStatus::ok) << r.message;
+  EXPECT_EQ(device.consumed(), joined(lines));
+  EXPECT_GT(device.xoffs(), 0);  // the device really had to stop us
+  // The 1/4 buffer kept free after XOFF (64 bytes) was never used up.
+  EXPECT_LE(device.bytes_after_xoff(), 32);
+}
+
+TEST(HpglStreamer, WithoutFlowControlTheHostIgnoresXoff) {
+  // The control experiment for the test above: the same job on a port without XON/XOFF.
+  FakeHpgl device({.buffer = 256, .byte_us = 100, .xon_xoff = true});
+  const auto lines = hpgl_job(60);
+  stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::port_flow_control});
+  EXPECT_GT(device.bytes_after_xoff(), 200);
+}
+
+TEST(HpglStreamer, EscEErrorStopsTheJob) {
+  FakeHpgl device({.buffer = 256, .byte_us = 50, .error_at = 30});
+  const auto lines = hpgl_job(60);
+  const bp::StreamReport r =
+      stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+  ASSERT_EQ(r.status, bp::StreamStatus::device_error) << r.message;
+  EXPECT_EQ(r.device_code, 15);
+  EXPECT_NE(r.message.find("framing error"), std::string::npos) << r.message;
+}
+
+TEST(HpglStreamer, EscEAfterSetupCatchesABadSetup) {
+  FakeHpgl device({.buffer = 256, .byte_us = 50, .error_at = 1});
+  const bp::StreamReport r =
+      stream(device, hpgl_job(5), bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+  ASSERT_EQ(r.status, bp::StreamStatus::device_error) << r.message;
+  EXPECT_NE(r.message.find("after the setup"), std::string::npos) << r.message;
+  EXPECT_EQ(r.lines_acked, 2u);  // nothing beyond the setup was sent
+}
+
+TEST(HpglStreamer, EscBPollingNeedsAnAnswer) {
+  FakeHpgl device({.answer_esc_b = false});
+  const bp::StreamReport r = stream(device, hpgl_job(5), bp::PortFlow::none,
+                                    {.flow = bp::HpglFlow::esc_b_polling, .reply_timeout_ms = 300});
+  EXPECT_EQ(r.status, bp::StreamStatus::connect_failed) << r.message;
+  EXPECT_NE(r.message.find("ESC.B"), std::string::npos) << r.message;
+}
+
+TEST(HpglStreamer, IoErrorTable) {
+  EXPECT_STREQ(bp::hpgl_io_error_description(16), "input buffer has overflowed");
+  EXPECT_STREQ(bp::hpgl_io_error_description(99), "unknown I/O error");
+}
