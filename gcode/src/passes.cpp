@@ -120,12 +120,42 @@ double outside_outline(const Spine& sp, Vec2 v, double s_lo, double s_hi) {
 }
 
 // The straight pen-down move a -> b stays inside the mark (checked at 9 points).
-bool join_inside(const Spine& sp, Vec2 a, double sa, Vec2 b, double sb, double w_max) {
+// The straight pen-down move a -> b keeps its centre line inside the outline (sampled every
+// quarter nib width; at most 256 samples).
+bool join_inside(const Spine& sp, Vec2 a, double sa, Vec2 b, double sb, double w_max, double nib) {
   const double lo = std::min(sa, sb) - w_max, hi = std::max(sa, sb) + w_max;
-  if (distance(a, b) > std::abs(sb - sa) + 2 * w_max) return false;  // not a local move
-  for (int k = 0; k <= 8; ++k)
-    if (outside_outline(sp, lerp(a, b, k / 8.0), lo, hi) > 1e-6) return false;
+  const double len = distance(a, b);
+  if (len > std::abs(sb - sa) + 2 * w_max) return false;  // not a local move
+  const int samples = std::clamp(int(len / (nib / 4)) + 2, 3, 256);
+  for (int k = 0; k < samples; ++k)
+    if (outside_outline(sp, lerp(a, b, double(k) / (samples - 1)), lo, hi) > 1e-6) return false;
   return true;
+}
+
+// Where segments ab and cd cross properly (not at shared end points).
+bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2& at) {
+  const Vec2 r = b - a, q = d - c;
+  const double den = cross(r, q);
+  if (std::abs(den) < 1e-15) return false;
+  const double t = cross(c - a, q) / den, u = cross(c - a, r) / den;
+  if (t <= 1e-12 || t >= 1 - 1e-12 || u <= 1e-12 || u >= 1 - 1e-12) return false;
+  at = a + r * t;
+  return true;
+}
+
+// Replaces each self-intersection loop by its crossing point (one point per vertex is kept,
+// the loop's vertices all moved onto the crossing). Looks ahead a bounded window.
+void cut_loops(Polyline& p) {
+  const std::size_t n = p.size(), window = n <= 512 ? n : 256;
+  for (std::size_t i = 0; i + 2 < n; ++i) {
+    if (p[i] == p[i + 1]) continue;
+    for (std::size_t j = std::min(n - 2, i + window); j >= i + 2; --j) {  // outermost loop first
+      Vec2 at;
+      if (p[j] == p[j + 1] || !crossing(p[i], p[i + 1], p[j], p[j + 1], at)) continue;
+      for (std::size_t k = i + 1; k <= j; ++k) p[k] = at;
+      break;
+    }
+  }
 }
 
 }  // namespace
@@ -171,29 +201,44 @@ Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offse
     }
     out[i] = spine[i] + normal * (o / c);
   }
-  // Cut out backward steps (the offset running against the spine): the remains of loops.
-  Polyline kept;
-  kept.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!kept.empty() && i + 1 < n) {
-      const Vec2 step = out[i] - kept.back();
-      const std::size_t j = std::min(i, n - 2);
-      if (dot(step, dir[j]) <= 0 && dot(step, dir[i == 0 ? 0 : i - 1]) <= 0) continue;
+  // Collapse backward steps (the offset running against the spine, the start of a loop) onto
+  // the previous point, then cut out any loop that remains.
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 step = out[i] - out[i - 1];
+    if (dot(step, dir[i - 1]) < 0 && dot(step, dir[i]) < 0) out[i] = out[i - 1];
+  }
+  cut_loops(out);
+  return out;
+}
+
+namespace {
+// Pieces in pass order (one side of the mark to the other).
+std::vector<Piece> all_pieces(const Spine& sp, double w_max, double nib, int passes_option,
+                              std::vector<int>* pass_of_piece) {
+  const int n = pass_count(w_max, nib, passes_option);
+  const int centre = (n - 1) / 2;
+  std::vector<Piece> pieces;
+  for (int k = 0; k < n; ++k)
+    for (Piece& p : clip_pass(sp, pass_offset(k, n, w_max, nib), k == centre, nib)) {
+      pieces.push_back(std::move(p));
+      if (pass_of_piece) pass_of_piece->push_back(k);
     }
-    kept.push_back(out[i]);
-  }
-  // Keep one point per spine vertex for the caller's clipping: map dropped ones onto the kept
-  // polyline by repeating the previous kept point.
-  if (kept.size() == n) return out;
-  Polyline mapped(n);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (k < kept.size() && kept[k] == out[i])
-      mapped[i] = kept[k++];
-    else
-      mapped[i] = k ? kept[k - 1] : out[i];
-  }
-  return mapped;
+  return pieces;
+}
+}  // namespace
+
+std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double nib,
+                                                       int passes_option) {
+  std::vector<std::pair<int, Polyline>> out;
+  const Spine sp = clean_spine(mark);
+  if (sp.p.size() < 2) return out;
+  const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
+  if (!(w_max > 0)) return {{0, sp.p}};
+  std::vector<int> pass;
+  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, &pass);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    out.push_back({pass[i], std::move(pieces[i].points)});
+  return out;
 }
 
 std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_option) {
@@ -203,13 +248,7 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
   if (sp.p.size() == 1) return {Polyline{sp.p[0]}};
   const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
   if (!(w_max > 0)) return {sp.p};  // no width data: the spine itself
-  const int n = pass_count(w_max, nib, passes_option);
-  const int centre = (n - 1) / 2;
-  // Pieces in pass order (one side of the mark to the other).
-  std::vector<Piece> pieces;
-  for (int k = 0; k < n; ++k)
-    for (Piece& p : clip_pass(sp, pass_offset(k, n, w_max, nib), k == centre, nib))
-      pieces.push_back(std::move(p));
+  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, nullptr);
   // Serpentine: append each piece, oriented to start near the chain's end, while the joining
   // move stays inside the mark.
   Polyline chain;
@@ -221,7 +260,7 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
         std::reverse(piece.points.begin(), piece.points.end());
         std::swap(piece.s0, piece.s1);
       }
-      if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max)) {
+      if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max, nib)) {
         chain.insert(chain.end(), piece.points.begin(), piece.points.end());
         chain_s = piece.s1;
         continue;

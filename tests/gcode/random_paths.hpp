@@ -34,15 +34,18 @@ inline std::vector<OrderItem> random_segments(std::size_t n, double w, double h,
   return items;
 }
 
-// A tapered mark: straight or bent spine, width rising from 0 to w_max and back to 0.
-inline Mark tapered_mark(Vec2 from, Vec2 to, double w_max, int points, double bend = 0) {
+// A tapered mark: straight or bent spine, width rising from 0 to w_max and back to 0
+// (plateau > 1 flattens the middle: w = w_max * min(1, plateau * sin(pi t))).
+inline Mark tapered_mark(Vec2 from, Vec2 to, double w_max, int points, double bend = 0,
+                         double plateau = 1) {
   Mark m;
   const Vec2 d = to - from;
   const Vec2 normal{-d.y / length(d), d.x / length(d)};
   for (int i = 0; i < points; ++i) {
     const double t = double(i) / (points - 1);
     const Vec2 p = from + d * t + normal * (bend * std::sin(3.141592653589793 * t));
-    m.points.push_back({p.x, p.y, w_max * std::sin(3.141592653589793 * t)});
+    const double w = w_max * std::fmin(1.0, plateau * std::sin(3.141592653589793 * t));
+    m.points.push_back({p.x, p.y, w});
   }
   return m;
 }

@@ -6,6 +6,7 @@
 // shows: outer passes drop out toward the tips. Passes are chained into serpentine pen-down
 // paths when the joining move stays inside the mark.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "burin/core/geometry.hpp"
@@ -19,6 +20,10 @@ double pass_offset(int k, int n, double max_width, double nib_width);  // mm, si
 // One pen-down polyline per chain, in drawing order. A mark with one point gives one
 // single-point path (a dot).
 std::vector<Polyline> mark_passes(const Mark& mark, double nib_width, int passes_option);
+
+// The same passes before chaining: (pass index k, drawn stretch), in pass order.
+std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double nib_width,
+                                                       int passes_option);
 
 // Polyline offset by `offset` mm along the left normals (per-vertex offsets), with the offset
 // clamped to the local radius of curvature on the inner side and loops cut out.
