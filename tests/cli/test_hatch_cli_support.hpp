@@ -1,0 +1,42 @@
+// Running the burin executable (BURIN_EXE) in a subprocess for the hatch/import CLI tests.
+#pragma once
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace burin::test {
+
+struct CliRun {
+  int code = -1;  // exit status
+  std::string out, err;
+};
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `burin ARGS` through the shell with stdout and stderr captured into temporary files.
+inline CliRun run_burin(const std::string& args) {
+  static int counter = 0;
+  const std::string base =
+      "/tmp/burin-hatch-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const std::string cmd = std::string("'") + BURIN_EXE + "' " + args + " >" + base + ".out 2>" +
+                          base + ".err </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_file(base + ".out");
+  r.err = read_file(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+}  // namespace burin::test
