@@ -1,8 +1,195 @@
+// burin sim (an emulated plotter on a pty) and burin preview (a picture of what a job draws).
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "burin/core/error.hpp"
+#include "burin/gcode/profile.hpp"
+#include "burin/gcode/writers.hpp"
+#include "burin/sim/emulator.hpp"
+#include "burin/sim/interpret.hpp"
+#include "burin/sim/raster.hpp"
 #include "commands.hpp"
+#include "pipeline.hpp"
 
 namespace burin::cli {
 
-// Skeleton: filled in by the issue that owns this command.
-void add_sim_commands(CLI::App& /*app*/) {}
+namespace {
+
+bool has_suffix(const std::string& s, std::initializer_list<const char*> suffixes) {
+  for (const char* suffix : suffixes) {
+    const std::string x = suffix;
+    if (s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0) return true;
+  }
+  return false;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct PreviewArgs {
+  std::string input, output, machine, paper;
+  double px_per_mm = 10;
+  bool travel = false, quiet = false;
+};
+
+void run_preview(const PreviewArgs& a) {
+  const bool is_hpgl = has_suffix(a.input, {".hpgl", ".plt", ".hpg", ".HPGL", ".PLT"});
+  const bool is_gcode = has_suffix(a.input, {".gcode", ".nc", ".ngc", ".g", ".GCODE", ".NC"});
+  std::string machine_name = a.machine;
+  if (machine_name.empty()) machine_name = is_hpgl ? "hp7475a" : "generic-grbl-servo";
+  const MachineProfile machine = load_machine_profile(machine_name);
+  if (is_hpgl && machine.dialect != Dialect::hpgl)
+    throw InputError(a.input, "", "an HPGL file needs an HPGL machine (--machine hp7475a)");
+  if (is_gcode && machine.dialect != Dialect::grbl)
+    throw InputError(a.input, "", "a G-code file needs a GRBL machine (--machine NAME)");
+  std::string program;
+  if (is_hpgl || is_gcode) {
+    program = read_text(a.input);
+  } else {
+    // A scene goes the whole way: hatch, plan, write, then interpret what the machine gets.
+    const Plan plan = plan_scene_file(a.input, machine, PlanOptions{}, HatchOptions{}, a.quiet);
+    const std::vector<OutputLine> lines = machine.dialect == Dialect::hpgl
+                                              ? write_hpgl(plan, machine, a.paper)
+                                              : write_gcode(plan, machine, a.paper);
+    for (const OutputLine& l : lines) program += l.text + "\n";
+  }
+  const sim::Interpretation run = sim::interpret_program(program, machine);
+  if (run.error_line > 0)
+    throw InputError(a.input, "line " + std::to_string(run.error_line),
+                     (machine.dialect == Dialect::hpgl ? "HP-GL error " : "error:") +
+                         std::to_string(run.error_code) + " (" + run.error_text + ")");
+  sim::Raster raster(machine, a.paper, sim::RasterOptions{a.px_per_mm, a.travel});
+  raster.add_moves(run.moves);
+  raster.save(a.output);
+  if (!a.quiet)
+    std::fprintf(stderr, "burin preview: %zu moves drawn on %s -> %s\n", run.moves.size(),
+                 raster.paper().name.c_str(), a.output.c_str());
+}
+
+struct SimArgs {
+  std::string machine;
+  sim::EmulatorOptions options;
+  double exit_after_idle = 0;  // s, 0 = until a signal
+  bool quiet = false;
+};
+
+void run_sim(const SimArgs& a) {
+  const MachineProfile machine = load_machine_profile(a.machine);
+  // Signals are taken synchronously here; the device thread inherits the blocked mask.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  auto emulator = sim::Emulator::start(machine, a.options);
+  std::printf("%s\n", emulator->device_path().c_str());
+  std::fflush(stdout);
+  if (!a.quiet)
+    std::fprintf(stderr, "burin sim: %s (%s) on %s%s%s\n", machine.name.c_str(),
+                 machine.dialect == Dialect::hpgl ? "HP 7475A" : "GRBL 1.1h",
+                 emulator->device_path().c_str(), a.options.link_path.empty() ? "" : " -> ",
+                 a.options.link_path.c_str());
+  using Clock = std::chrono::steady_clock;
+  auto idle_since = Clock::now();
+  long last_bytes = -1;
+  for (;;) {
+    const timespec tick{0, 100'000'000};
+    const int sig = sigtimedwait(&stop_signals, nullptr, &tick);
+    if (sig > 0) break;
+    const sim::EmulatorStats s = emulator->stats();
+    const bool idle = emulator->wait_idle(std::chrono::milliseconds(0));
+    if (!idle || s.bytes_received + s.bytes_lost != last_bytes) idle_since = Clock::now();
+    last_bytes = s.bytes_received + s.bytes_lost;
+    if (a.exit_after_idle > 0 &&
+        std::chrono::duration<double>(Clock::now() - idle_since).count() >= a.exit_after_idle)
+      break;
+  }
+  emulator->stop();
+  const sim::EmulatorStats s = emulator->stats();
+  if (!a.quiet)
+    std::fprintf(stderr,
+                 "burin sim: %ld lines, %ld moves, %ld bytes lost to RX overflow, %ld planner "
+                 "underruns, %ld errors, %ld alarms, %ld resets\n",
+                 s.lines_received, s.moves_executed, s.bytes_lost, s.planner_underruns,
+                 s.errors_sent, s.alarms, s.resets);
+}
+
+}  // namespace
+
+void add_sim_commands(CLI::App& app) {
+  auto preview_args = std::make_shared<PreviewArgs>();
+  CLI::App* preview = app.add_subcommand(
+      "preview", "Draw what a scene, G-code or HPGL file puts on paper (PNG, SVG or PDF)");
+  preview->add_option("input", preview_args->input, "scene (.json/.svg), .gcode or .hpgl file")
+      ->required();
+  preview->add_option("-o,--output", preview_args->output, "picture: .png, .svg or .pdf")
+      ->required();
+  preview->add_option("--machine", preview_args->machine,
+                      "machine profile name or path (default generic-grbl-servo; hp7475a for "
+                      ".hpgl)");
+  preview->add_option("--paper", preview_args->paper,
+                      "paper name from the profile (default: "
+                      "the profile's default paper)");
+  preview->add_option("--px-per-mm", preview_args->px_per_mm, "PNG resolution (default 10)")
+      ->check(CLI::Range(0.1, 100.0));
+  preview->add_flag("--travel", preview_args->travel, "overlay pen-up travel as dashed red lines");
+  preview->add_flag("-q,--quiet", preview_args->quiet, "no summary line");
+  preview->footer(
+      "A scene is hatched, planned and written as the machine's dialect, then run through the\n"
+      "simulator's interpreter: the picture shows what the machine will draw.\n"
+      "Examples:\n"
+      "  burin preview configs/scenes/default.json -o preview.png\n"
+      "  burin preview job.gcode -o job.svg --machine grbl-z-axis --travel\n"
+      "  burin preview job.hpgl -o job.pdf --machine hp7475a --paper A4");
+  preview->callback([preview_args] { run_preview(*preview_args); });
+
+  auto sim_args = std::make_shared<SimArgs>();
+  CLI::App* simc = app.add_subcommand(
+      "sim", "Emulate a plotter (GRBL 1.1h or HP 7475A) on a virtual serial port");
+  simc->add_option("--machine", sim_args->machine, "machine profile name or path")->required();
+  sim::EmulatorOptions& o = sim_args->options;
+  simc->add_option("--link", o.link_path, "make this symlink to the device (e.g. /tmp/plotter)");
+  simc->add_option("--baud", o.baud, "pace bytes at baud/10 per second each way (0 = unpaced)")
+      ->check(CLI::Range(0L, 4000000L));
+  simc->add_option("--speed", o.speed, "motion at F x real time (0 = instant, default 1)")
+      ->check(CLI::Range(0.0, 1e6));
+  simc->add_option("--png", o.png_path, "on exit: picture of what was drawn (.png/.svg/.pdf)");
+  simc->add_option("--log", o.log_path, "on exit: executed-move log (docs/simulator.md)");
+  simc->add_option("--paper", o.paper, "paper name from the profile");
+  simc->add_option("--px-per-mm", o.px_per_mm, "picture resolution (default 10)")
+      ->check(CLI::Range(0.1, 100.0));
+  simc->add_flag("--travel", o.show_travel, "overlay pen-up travel in the picture");
+  simc->add_option("--drop-after", o.faults.drop_after, "close the link after N lines");
+  simc->add_option("--error-at", o.faults.error_at, "answer line N with an error");
+  simc->add_option("--error-code", o.faults.error_code, "GRBL error number for --error-at (20)");
+  simc->add_option("--alarm-at", o.faults.alarm_at, "raise an alarm at line N (GRBL)");
+  simc->add_option("--alarm-code", o.faults.alarm_code, "GRBL alarm number for --alarm-at (1)");
+  simc->add_option("--reset-at", o.faults.reset_at, "device resets (power glitch) at line N");
+  simc->add_option("--garble-at", o.faults.garble_at, "corrupt the answer to line N");
+  simc->add_option("--latency", o.faults.latency_ms, "every answer leaves MS milliseconds late")
+      ->check(CLI::Range(0, 60000));
+  simc->add_option("--exit-after-idle", sim_args->exit_after_idle,
+                   "exit after SECONDS with nothing received or moving (0 = run until a signal)");
+  simc->add_flag("-q,--quiet", sim_args->quiet, "no messages on stderr");
+  simc->footer(
+      "Prints the device path (first line of stdout), then runs until SIGINT/SIGTERM and\n"
+      "writes the --png and --log files. Line numbers count received lines, from 1.\n"
+      "Examples:\n"
+      "  burin sim --machine generic-grbl-servo --link /tmp/plotter --png drawn.png\n"
+      "  burin sim --machine hp7475a --baud 9600 --log moves.log\n"
+      "  burin sim --machine generic-grbl-servo --speed 0 --error-at 12 --exit-after-idle 2");
+  simc->callback([sim_args] { run_sim(*sim_args); });
+}
 
 }  // namespace burin::cli

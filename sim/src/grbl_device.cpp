@@ -37,6 +37,8 @@ GrblDevice::GrblDevice(const MachineProfile& profile, const Faults& faults, doub
 
 void GrblDevice::receive(std::string_view bytes, double now) {
   now_ = now;
+  // Motion is brought up to date first: realtime bytes see the machine as it is now.
+  planner_.advance(now, [this](const Block& b) { on_done(b); });
   for (char c : bytes) {
     const auto u = static_cast<unsigned char>(c);
     if (c == '?' || c == '!' || c == '~' || c == kSoftReset || u >= 0x80) {
@@ -127,12 +129,12 @@ void GrblDevice::on_done(const Block& b) {
 void GrblDevice::advance(double now) {
   now_ = now;
   for (int step = 0; step < kMaxParserSteps; ++step) {
-    const bool was_busy = !planner_.empty();
     planner_.advance(now, [this](const Block& b) { on_done(b); });
     const bool progress = run_parser(now);
-    if (was_busy && planner_.empty() && !line_waiting_ && speed_ > 0 &&
+    if (had_blocks_ && planner_.empty() && !line_waiting_ && speed_ > 0 &&
         rx_.find_first_of("\r\n") == std::string::npos)
       starving_ = true;
+    had_blocks_ = !planner_.empty();
     if (!progress) break;
   }
 }
