@@ -73,7 +73,10 @@ class ShapeWalker {
  public:
   ShapeWalker(double tolerance, Collected& out) : tol_(tolerance), out_(out) {}
 
-  void walk(const pugi::xml_node& group, const Affine& m, Role inherited) {
+  void walk(const pugi::xml_node& group, const Affine& m, Role inherited, int depth = 0) {
+    constexpr int kMaxDepth = 100;  // nested groups; deeper is no drawing but an attack
+    if (depth > kMaxDepth)
+      throw InputError("", svg::describe(group), "groups nested deeper than 100 levels");
     for (pugi::xml_node el = group.first_child(); el; el = el.next_sibling()) {
       if (el.type() != pugi::node_element || svg::is_hidden(el)) continue;
       const std::string_view name = el.name();
@@ -81,7 +84,7 @@ class ShapeWalker {
         const Role own = role_of(el);
         const Role role = own != Role::none ? own : inherited;
         if (name == "g" || name == "a" || name == "switch") {
-          walk(el, m * transform_of(el), role);
+          walk(el, m * transform_of(el), role, depth + 1);
         } else if (svg::is_geometry(name)) {
           add(el, m * transform_of(el), role);
         } else if (name == "use") {

@@ -16,7 +16,8 @@ namespace burin::svg {
 
 namespace {
 
-constexpr int kMaxPiecesPerSegment = 10000;  // bounds work on absurd inputs
+constexpr int kMaxPiecesPerSegment = 10000;         // bounds work on absurd inputs
+constexpr std::size_t kMaxPointsPerPath = 2000000;  // 32 MB of points
 
 class Scanner {
  public:
@@ -95,9 +96,9 @@ class Flattener {
 
   void move_to(Vec2 p) {
     end_subpath();
-    current_.points.push_back(m_.apply(p));
+    add(m_.apply(p));
   }
-  void line_to(Vec2 p) { current_.points.push_back(m_.apply(p)); }
+  void line_to(Vec2 p) { add(m_.apply(p)); }
   void cubic(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) {
     const Vec2 a = m_.apply(p0), b = m_.apply(p1), c = m_.apply(p2), d = m_.apply(p3);
     // |B''| <= 6 max(|a - 2b + c|, |b - 2c + d|); uniform error <= |B''|max / (8 n^2).
@@ -105,8 +106,7 @@ class Flattener {
     const int n = pieces(0.75 * m2, tol_);
     for (int i = 1; i <= n; ++i) {
       const double t = double(i) / n, u = 1 - t;
-      current_.points.push_back(a * (u * u * u) + b * (3 * u * u * t) + c * (3 * u * t * t) +
-                                d * (t * t * t));
+      add(a * (u * u * u) + b * (3 * u * u * t) + c * (3 * u * t * t) + d * (t * t * t));
     }
   }
   void quadratic(Vec2 p0, Vec2 p1, Vec2 p2) {
@@ -114,7 +114,7 @@ class Flattener {
     const int n = pieces(0.25 * length(a - b * 2 + c), tol_);
     for (int i = 1; i <= n; ++i) {
       const double t = double(i) / n, u = 1 - t;
-      current_.points.push_back(a * (u * u) + b * (2 * u * t) + c * (t * t));
+      add(a * (u * u) + b * (2 * u * t) + c * (t * t));
     }
   }
   // Elliptical arc, endpoint parameterization (SVG 1.1 F.6.5, radii corrected per F.6.6).
@@ -166,6 +166,12 @@ class Flattener {
   }
 
  private:
+  void add(Vec2 p) {
+    if (++total_ > kMaxPointsPerPath)
+      throw SvgSyntaxError("path flattens to more than " + std::to_string(kMaxPointsPerPath) +
+                           " points; simplify it or use a coarser tolerance");
+    current_.points.push_back(p);
+  }
   void end_subpath() {
     if (current_.points.size() > 1) out_.push_back(std::move(current_));
     current_ = {};
@@ -173,6 +179,7 @@ class Flattener {
   Affine m_;
   double tol_;
   Subpath current_;
+  std::size_t total_ = 0;
   std::vector<Subpath> out_;
 };
 

@@ -77,6 +77,19 @@ TEST(SvgErrors, DocumentProblems) {
                  "drawing.svg: element \"clone1\": clones");
 }
 
+TEST(SvgErrors, AbsurdInputsAreBounded) {
+  std::string deep;
+  for (int i = 0; i < 150; ++i) deep += "<g>";
+  for (int i = 0; i < 150; ++i) deep += "</g>";
+  expect_message(drawing(deep), "drawing.svg: element /svg[1]/g[1]/g[1]", "nested deeper than 100");
+  // Large arcs of a 1 km circle at 0.05 mm: 10 000 points each; 201 of them exceed the cap.
+  std::string d = "M 0 0";
+  for (int i = 0; i < 101; ++i) d += " A 1e6 1e6 0 1 1 1 0 A 1e6 1e6 0 1 1 0 0";
+  expect_message(
+      drawing(R"(<path id="barrier-huge" d=")" + d + "\"/>"),
+      "drawing.svg: element \"barrier-huge\": path flattens to more than 2000000 points");
+}
+
 TEST(SvgErrors, MissingFileIsNamed) {
   try {
     import_svg_json("/nonexistent/drawing.svg");
