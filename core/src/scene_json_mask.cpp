@@ -1,6 +1,7 @@
 // Mask curve validation: the engine's even-odd clipping is only meaningful for simple curves
-// that do not touch each other, so every intersection is rejected before hatching. Segments are
-// bucketed into a uniform grid so a mask with 10^5 points is checked in well under a second.
+// that do not touch each other, so every intersection is rejected before hatching. Segments go
+// into a quadtree whose leaves hold few segments, so a mask with 10^5 points is checked in well
+// under a second, and the pair tests are capped so no input makes it hang.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -67,6 +68,75 @@ std::string where(Vec2 p) {
   return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
 }
 
+// Does segment s touch the closed box b (Liang-Barsky clipping, slightly padded)?
+bool touches_box(const Segment& s, const BBox& b) {
+  const double pad = 1e-9 * std::max(1.0, std::max(b.width(), b.height()));
+  const Vec2 d = s.b - s.a;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {s.a.x - (b.x0 - pad), (b.x1 + pad) - s.a.x, s.a.y - (b.y0 - pad),
+                       (b.y1 + pad) - s.a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+void report(const Segment& s, const Segment& t, const At& at) {
+  const Segment& hi = s.curve >= t.curve ? s : t;
+  const Segment& lo = s.curve >= t.curve ? t : s;
+  if (s.curve == t.curve)
+    (at / s.curve)
+        .fail("mask curve intersects itself: its edges from points " +
+              std::to_string(std::min(s.index, t.index)) + " and " +
+              std::to_string(std::max(s.index, t.index)) + " meet near " + where(hi.a));
+  (at / hi.curve)
+      .fail("mask curve intersects mask curve " + std::to_string(lo.curve) +
+            " (edges from points " + std::to_string(hi.index) + " and " + std::to_string(lo.index) +
+            " meet near " + where(hi.a) + ")");
+}
+
+void check_node(const std::vector<Segment>& segments, const std::vector<Polyline>& mask,
+                const BBox& b, const std::vector<std::uint32_t>& ids, int depth, const At& at,
+                std::size_t& budget) {
+  constexpr std::size_t kLeafSize = 32;
+  constexpr int kMaxDepth = 24;
+  if (ids.size() <= kLeafSize || depth >= kMaxDepth) {
+    const std::size_t pairs = ids.size() * (ids.size() - std::min<std::size_t>(ids.size(), 1)) / 2;
+    if (pairs > budget)
+      at.fail("mask curves too dense to check for intersections (over " +
+              std::to_string(ids.size()) + " edges within " + format_number(b.width()) + " x " +
+              format_number(b.height()) + " mm); simplify them");
+    budget -= pairs;
+    for (std::size_t p = 0; p < ids.size(); ++p)
+      for (std::size_t q = p + 1; q < ids.size(); ++q) {
+        const Segment& s = segments[ids[p]];
+        const Segment& t = segments[ids[q]];
+        const bool adj = adjacent(s, t, mask[s.curve].size());
+        if (adj ? folds_back(s, t) : segments_meet(s, t)) report(s, t, at);
+      }
+    return;
+  }
+  const double mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2;
+  const BBox quads[4] = {
+      {b.x0, b.y0, mx, my}, {mx, b.y0, b.x1, my}, {b.x0, my, mx, b.y1}, {mx, my, b.x1, b.y1}};
+  for (const BBox& quad : quads) {
+    std::vector<std::uint32_t> inside;
+    for (std::uint32_t id : ids)
+      if (touches_box(segments[id], quad)) inside.push_back(id);
+    check_node(segments, mask, quad, inside, depth + 1, at, budget);
+  }
+}
+
 }  // namespace
 
 void validate_mask(std::vector<Polyline>& mask, const At& at) {
@@ -91,47 +161,13 @@ void validate_mask(std::vector<Polyline>& mask, const At& at) {
   }
   if (segments.empty()) return;
 
-  // Uniform grid of about one segment per cell; CSR buckets (counts, then fill).
-  const int n = std::clamp(int(std::sqrt(double(segments.size()))), 1, 1024);
-  const double cw = std::max(box.width(), 1e-9) / n, ch = std::max(box.height(), 1e-9) / n;
-  auto cell = [&](double v, double lo, double size) {
-    return std::clamp(int((v - lo) / size), 0, n - 1);
-  };
-  auto for_cells = [&](const Segment& s, auto&& f) {
-    const int c0 = cell(std::min(s.a.x, s.b.x), box.x0, cw),
-              c1 = cell(std::max(s.a.x, s.b.x), box.x0, cw);
-    const int r0 = cell(std::min(s.a.y, s.b.y), box.y0, ch),
-              r1 = cell(std::max(s.a.y, s.b.y), box.y0, ch);
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c) f(std::size_t(r) * std::size_t(n) + std::size_t(c));
-  };
-  std::vector<std::size_t> start(std::size_t(n) * std::size_t(n) + 1, 0);
-  for (const Segment& s : segments) for_cells(s, [&](std::size_t k) { ++start[k + 1]; });
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  std::vector<std::uint32_t> items(start.back());
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < segments.size(); ++i)
-    for_cells(segments[i], [&](std::size_t k) { items[fill[k]++] = std::uint32_t(i); });
-
-  for (std::size_t k = 0; k + 1 < start.size(); ++k)
-    for (std::size_t p = start[k]; p < start[k + 1]; ++p)
-      for (std::size_t q = p + 1; q < start[k + 1]; ++q) {
-        const Segment& s = segments[items[p]];
-        const Segment& t = segments[items[q]];
-        const bool adj = adjacent(s, t, mask[s.curve].size());
-        if (adj ? !folds_back(s, t) : !segments_meet(s, t)) continue;
-        const Segment& hi = s.curve >= t.curve ? s : t;
-        const Segment& lo = s.curve >= t.curve ? t : s;
-        if (s.curve == t.curve)
-          (at / s.curve)
-              .fail("mask curve intersects itself: its edges from points " +
-                    std::to_string(std::min(s.index, t.index)) + " and " +
-                    std::to_string(std::max(s.index, t.index)) + " meet near " + where(hi.a));
-        (at / hi.curve)
-            .fail("mask curve intersects mask curve " + std::to_string(lo.curve) +
-                  " (edges from points " + std::to_string(hi.index) + " and " +
-                  std::to_string(lo.index) + " meet near " + where(hi.a) + ")");
-      }
+  // Quadtree: split a box while it holds many segments, so dense clusters inside a large mask
+  // (or adversarial inputs) never degrade to comparing every pair.
+  std::vector<std::uint32_t> all(segments.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = std::uint32_t(i);
+  const BBox root{box.x0, box.y0, std::max(box.x1, box.x0 + 1e-9), std::max(box.y1, box.y0 + 1e-9)};
+  std::size_t budget = 200'000'000;  // pair tests: about a second
+  check_node(segments, mask, root, all, 0, at, budget);
 }
 
 }  // namespace burin::scene_json

@@ -146,6 +146,22 @@ TEST(SceneErrors, LargeSimpleMaskValidatesAndLargeCrossingMaskFails) {
                   "/shapes/0/mask/0", "intersects itself");
 }
 
+TEST(SceneErrors, DenseDetailInsideALargeMaskValidates) {
+  // A 1000 mm square with a 1 mm comb of 10 000 teeth (40 000 points) inside: a uniform grid
+  // would put the whole comb into one cell and exceed the pair-test budget.
+  std::string comb = "[[0,0],[1000,0],[1000,1000],[0,1000]], [";
+  const int n = 10000;
+  const double d = 1.0 / (2 * n);
+  for (int i = 0; i < n; ++i) {
+    const double x0 = 500 + 2 * i * d, x1 = x0 + d;
+    for (const auto& [x, y] : {std::pair{x0, 500.5}, {x0, 501.0}, {x1, 501.0}, {x1, 500.5}})
+      comb += "[" + std::to_string(x) + "," + std::to_string(y) + "],";
+  }
+  comb += "[501,500],[500,500]]";
+  EXPECT_EQ(load_error(one_shape(R"("width": 1, "spacing": 2, "direction": 0)", "[" + comb + "]")),
+            "");
+}
+
 TEST(SceneErrors, JsonSyntaxErrorsGiveLineAndColumn) {
   const std::string msg = load_error("{\"burin\": 1,\n  \"canvas\": {\"width\": 1,,\n}");
   EXPECT_EQ(msg.rfind("scene.json: line 2, column 25: invalid JSON: syntax error", 0), 0u) << msg;
