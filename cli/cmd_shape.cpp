@@ -1,6 +1,7 @@
 // burin shape OP SCENE ...: append an operation to a shape's recipe ("ops", docs/operations.md),
 // list the recipe, or remove one op. The edited scene is loaded (every op replayed) before it
 // is written, atomically: a bad op never reaches the file.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -148,6 +149,12 @@ double to_number(const std::string& flag, const std::string& s) {
   return v;
 }
 
+// Whole numbers stay whole in the file ("45", not "45.0").
+Json number_json(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return static_cast<long>(v);
+  return v;
+}
+
 // "x,y x,y" (also ';' between points) -> [[x, y], ...]
 Json to_points(const std::string& flag, const std::string& s) {
   std::string t = s;
@@ -158,7 +165,8 @@ Json to_points(const std::string& flag, const std::string& s) {
   for (std::string pt; in >> pt;) {
     const std::size_t comma = pt.find(',');
     if (comma == std::string::npos) bad_value(flag, "points \"x,y x,y ...\"", s);
-    out.push_back({to_number(flag, pt.substr(0, comma)), to_number(flag, pt.substr(comma + 1))});
+    out.push_back({number_json(to_number(flag, pt.substr(0, comma))),
+                   number_json(to_number(flag, pt.substr(comma + 1)))});
   }
   if (out.empty()) bad_value(flag, "points \"x,y x,y ...\"", s);
   return out;
@@ -167,7 +175,8 @@ Json to_points(const std::string& flag, const std::string& s) {
 Json to_pair(const std::string& flag, const std::string& s) {
   const std::size_t comma = s.find(',');
   if (comma == std::string::npos) bad_value(flag, "two numbers \"a,b\"", s);
-  return Json::array({to_number(flag, s.substr(0, comma)), to_number(flag, s.substr(comma + 1))});
+  return Json::array({number_json(to_number(flag, s.substr(0, comma))),
+                      number_json(to_number(flag, s.substr(comma + 1)))});
 }
 
 // Paths in ops are relative to the scene file; the user typed them relative to the shell.
@@ -182,7 +191,7 @@ Json to_json(const Field& f, const std::vector<std::string>& values, const std::
   const std::string& v = values.front();
   switch (f.kind) {
     case Kind::number:
-      return to_number(f.flag, v);
+      return number_json(to_number(f.flag, v));
     case Kind::integer: {
       const double d = to_number(f.flag, v);
       if (d != std::floor(d)) bad_value(f.flag, "a whole number", v);
