@@ -67,20 +67,15 @@ ControlRequest JobControl::poll() {
         g_abort = 1;
         return ControlRequest::abort;
       }
-      if (key == ' ') {
-        paused_ = !paused_;
-        return paused_ ? ControlRequest::pause : ControlRequest::resume;
-      }
+      if (key == ' ') return ControlRequest::toggle;
     }
   }
   if (g_pause) {
     g_pause = 0;
-    paused_ = true;
     return ControlRequest::pause;
   }
   if (g_resume) {
     g_resume = 0;
-    paused_ = false;
     return ControlRequest::resume;
   }
   return ControlRequest::none;

@@ -266,6 +266,12 @@ class GrblSession {
   void on_status(const std::string& line) {
     const std::size_t bar = line.find_first_of("|>");
     state_ = line.substr(1, bar == std::string::npos ? std::string::npos : bar - 1);
+    if (starts_with(state_, "Hold") && !paused_ && !program_hold_) {
+      // Not our feed hold: the program paused (M0, e.g. for a pen change).
+      program_hold_ = true;
+      log("the device paused the program (M0): change the pen, then press space or send "
+          "SIGUSR2 to continue");
+    }
     // Bf:<free planner blocks>,<free rx bytes>: an idle device with a free planner has
     // executed everything it acknowledged.
     const std::size_t bf = line.find("Bf:");
@@ -277,25 +283,25 @@ class GrblSession {
   // --- control --------------------------------------------------------------------------
   bool handle_control() {
     if (!hooks_.poll_control) return true;
-    switch (hooks_.poll_control()) {
+    ControlRequest r = hooks_.poll_control();
+    if (r == ControlRequest::toggle)
+      r = paused_ || program_hold_ ? ControlRequest::resume : ControlRequest::pause;
+    switch (r) {
       case ControlRequest::pause:
-        if (!paused_) {
-          log("feed hold (!)");
-          paused_ = true;
-          return send("!");
-        }
-        return true;
+        if (paused_) return true;
+        log("feed hold (!)");
+        paused_ = true;
+        return send("!");
       case ControlRequest::resume:
-        if (paused_) {
-          log("cycle start (~)");
-          paused_ = false;
-          return send("~");
-        }
-        return true;
+        if (!paused_ && !program_hold_) return true;
+        log("cycle start (~)");
+        paused_ = program_hold_ = false;
+        return send("~");
       case ControlRequest::abort:
         stop(StreamStatus::aborted, "aborted by the user" + where());
         halt();
         return false;
+      case ControlRequest::toggle:
       case ControlRequest::none:
         break;
     }
@@ -369,7 +375,7 @@ class GrblSession {
   ReplyReader reader_;
   StreamReport report_;
   int rx_, blocks_;
-  bool locked_ = false, paused_ = false;
+  bool locked_ = false, paused_ = false, program_hold_ = false;
   std::string state_;
   std::vector<Outgoing> queue_;
   std::deque<std::size_t> inflight_;  // indices into queue_, oldest first
@@ -392,11 +398,11 @@ bool grbl_line_synchronises(const std::string& line) {
     }
     return false;
   };
-  // G4 dwell, M0/M1/M2/M30 program flow and M3/M4/M5 spindle changes synchronise in GRBL
-  // (protocol_buffer_synchronize) before their ok; in laser mode M3-M5 do not, so a profile
-  // for a laser should keep the pen delays (G4) that follow them.
-  return word("G4") || word("M0") || word("M00") || word("M1") || word("M2") || word("M30") ||
-         word("M3") || word("M4") || word("M5") || word("M03") || word("M05");
+  // G4 dwell and M0/M1/M2/M30 program flow synchronise in GRBL (protocol_buffer_synchronize)
+  // before their ok. M3/M4/M5 do too on a real GRBL, but not in laser mode nor in burin's
+  // simulator, so they are not trusted: the writers follow every pen lift with a G4 dwell.
+  return word("G4") || word("G04") || word("M0") || word("M00") || word("M1") || word("M01") ||
+         word("M2") || word("M02") || word("M30");
 }
 
 bool parse_grbl_opt(const std::string& line, int* blocks, int* rx) {

@@ -231,6 +231,7 @@ class HpglSession {
       if (r == ControlRequest::pause && !paused_) log("paused: no more lines sent");
       if (r == ControlRequest::pause) paused_ = true;
       if (r == ControlRequest::resume) paused_ = false;
+      if (r == ControlRequest::toggle) paused_ = !paused_;
       if (r == ControlRequest::abort) {
         port_.flush();
         port_.write("\x1b.K", 1000);

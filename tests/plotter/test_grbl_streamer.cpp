@@ -238,8 +238,8 @@ TEST(GrblStreamer, ResumeSendsPreambleThenTheRest) {
 
 TEST(GrblStreamer, SynchronisingLinesAreRecognised) {
   EXPECT_TRUE(bp::grbl_line_synchronises("G4 P0.15"));
-  EXPECT_TRUE(bp::grbl_line_synchronises("M5"));
-  EXPECT_TRUE(bp::grbl_line_synchronises("M3 S1000"));
+  EXPECT_FALSE(bp::grbl_line_synchronises("M5"));  // not in laser mode nor the simulator
+  EXPECT_FALSE(bp::grbl_line_synchronises("M3 S1000"));
   EXPECT_TRUE(bp::grbl_line_synchronises("m30"));
   EXPECT_FALSE(bp::grbl_line_synchronises("G1 X4 Y5"));
   EXPECT_FALSE(bp::grbl_line_synchronises("G40"));

@@ -27,7 +27,6 @@ class JobControl {
   struct Saved;
   std::unique_ptr<Saved> saved_;
   bool keyboard_ = false;
-  bool paused_ = false;  // for the space toggle
 };
 
 }  // namespace burin::plotter

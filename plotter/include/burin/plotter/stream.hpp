@@ -28,8 +28,9 @@ enum class StreamStatus : int {
 };
 const char* stream_status_description(StreamStatus status);
 
-// A request from the user, polled by the streamer between reads.
-enum class ControlRequest { none, pause, resume, abort };
+// A request from the user, polled by the streamer between reads. toggle (the space key):
+// resume if paused (by the user or by the program, e.g. M0 for a pen change), else pause.
+enum class ControlRequest { none, pause, resume, toggle, abort };
 
 struct StreamReport {
   StreamStatus status = StreamStatus::ok;
