@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace burin::sim {
@@ -150,10 +151,16 @@ GrblStatus GcodeInterpreter::execute(std::string_view raw, long source_line,
   const Vec3 pos = m_.pos, offset = m_.offset;
   const std::string line = normalize(raw);
   if (line.size() >= kLineBufferSize) return GrblStatus::overflow;
+  for (std::string_view tag : {"; pen ", "; change to pen "}) {
+    const std::size_t at = raw.find(tag);
+    if (at == std::string_view::npos) continue;
+    const int n = std::atoi(std::string(raw.substr(at + tag.size(), 6)).c_str());
+    if (n > 0) pen_ = n;
+  }
 
   // Step 1: read every word, sort commands into modal groups (GRBL gc_execute_line step 2).
   Words w;
-  int motion = -1, non_modal = -1, units = -1, distance = -1, spindle = -1;
+  int motion = -1, non_modal = -1, units = -1, distance = -1, spindle = -1, stopping = -1;
   bool plane_seen = false;
   for (std::size_t i = 0; i < line.size();) {
     const char letter = line[i++];
@@ -182,8 +189,8 @@ GrblStatus GcodeInterpreter::execute(std::string_view raw, long source_line,
           return GrblStatus::unsupported_command;
         }
       } else {
-        if (code != 3 && code != 5) return GrblStatus::unsupported_command;
-        group = &spindle;
+        if (code != 0 && code != 3 && code != 5) return GrblStatus::unsupported_command;
+        group = code == 0 ? &stopping : &spindle;
       }
       if (*group != -1) return GrblStatus::modal_group_violation;
       *group = code;
@@ -334,6 +341,13 @@ GrblStatus GcodeInterpreter::execute(std::string_view raw, long source_line,
     }
   }
 
+  if (stopping == 0) {
+    Block b;
+    b.kind = Block::Kind::pause;
+    b.source_line = source_line;
+    b.from = b.to = next.pos;
+    blocks.push_back(b);
+  }
   m_ = next;
   out.insert(out.end(), blocks.begin(), blocks.end());
   return GrblStatus::ok;

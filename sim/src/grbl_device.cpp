@@ -65,6 +65,7 @@ void GrblDevice::realtime(char c, double now) {
       break;
     case '~':
       planner_.set_hold(false);
+      if (pause_ == Pause::paused) pause_ = Pause::resumed;
       break;
     case kSoftReset:
       soft_reset(now, false);
@@ -83,6 +84,7 @@ void GrblDevice::soft_reset(double now, bool power_glitch) {
   }
   planner_.clear([this](const Block& b) { on_done(b); });
   planner_.set_hold(false);
+  pause_ = Pause::none;
   rx_.clear();
   line_.clear();
   line_overflow_ = false;
@@ -103,6 +105,7 @@ void GrblDevice::raise_alarm(int code, double now) {
   pending_.clear();
   line_waiting_ = false;
   state_ = State::critical;
+  pause_ = Pause::none;
   ++stats_.alarms;
   send("ALARM:" + std::to_string(code) + "\r\n", now);
   send("[MSG:Reset to continue]\r\n", now);
@@ -145,6 +148,20 @@ bool GrblDevice::run_parser(double now) {
     bool progress = false;
     while (pending_next_ < pending_.size()) {
       const Block& b = pending_[pending_next_];
+      if (b.kind == Block::Kind::pause) {
+        // M0 synchronizes, then holds until cycle start '~'; its ok comes after the resume.
+        if (!planner_.empty()) return progress;
+        if (pause_ == Pause::none) {
+          pause_ = Pause::paused;
+          planner_.set_hold(true);
+          return true;
+        }
+        if (pause_ == Pause::paused) return progress;
+        pause_ = Pause::none;
+        ++pending_next_;
+        progress = true;
+        continue;
+      }
       if (b.kind == Block::Kind::dwell) {
         if (!planner_.empty()) return progress;  // G4 synchronizes: the planner drains first
       } else if (planner_.full()) {
@@ -319,7 +336,7 @@ std::string GrblDevice::status_report() const {
   const char* state = "Idle";
   if (state_ != State::idle)
     state = "Alarm";
-  else if (planner_.held() && !planner_.empty())
+  else if (pause_ == Pause::paused || (planner_.held() && !planner_.empty()))
     state = "Hold:0";
   else if (!planner_.empty())
     state = "Run";

@@ -46,6 +46,8 @@ class GrblDevice : public Device {
   bool line_waiting_ = false;  // a parsed line waits for planner room / dwell to finish
   long current_line_ = 0;
   State state_ = State::idle;
+  enum class Pause { none, paused, resumed };  // M0: held until '~', then the line's ok
+  Pause pause_ = Pause::none;
   bool had_blocks_ = false;  // planner was non-empty at the last parser pass
   bool starving_ = false;    // planner ran dry while the host had sent no further line
   double now_ = 0;

@@ -95,6 +95,7 @@ void HpglDevice::device_control(char op, const std::string& /*params*/, double n
       int code = io_error_;
       if (code == 0) code = hpgl_.error();
       io_error_ = 0;
+      hpgl_.clear_error();
       reply(std::to_string(code), now);
       break;
     }

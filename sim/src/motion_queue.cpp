@@ -72,10 +72,13 @@ void MotionQueue::start_front() {
 }
 
 void MotionQueue::advance(double now, const std::function<void(const Block&)>& done) {
-  double budget = last_now_ < 0 ? 0 : (now - last_now_) * s_.speed;
-  last_now_ = now;
-  if (hold_) return;
+  if (hold_ || q_.empty() || clock_ < 0) {
+    clock_ = now;  // nothing runs: the time passes unused
+    return;
+  }
   const bool instant = s_.speed <= 0;
+  double budget = std::max(0.0, now - clock_) * s_.speed;
+  clock_ = now;
   while (!q_.empty()) {
     if (!started_) start_front();
     const double left = front_total_ - front_done_;
@@ -90,6 +93,8 @@ void MotionQueue::advance(double now, const std::function<void(const Block&)>& d
     started_ = false;
   }
   exit_speed_ = 0;
+  // Drained before `now`: a block queued next starts when the last one ended, not later.
+  if (!instant) clock_ = now - budget / s_.speed;
 }
 
 void MotionQueue::clear(const std::function<void(const Block&)>& done) {

@@ -46,8 +46,8 @@ class MotionQueue {
   bool started_ = false;                     // front block timed
   double front_total_ = 0, front_done_ = 0;  // s of motion time
   double exit_speed_ = 0;                    // mm/s at the end of the last started block
-  double last_now_ = -1;
-  Vec3 rest_;  // position when the queue is empty
+  double clock_ = -1;                        // s, real time up to which motion is accounted
+  Vec3 rest_;                                // position when the queue is empty
 };
 
 }  // namespace burin::sim

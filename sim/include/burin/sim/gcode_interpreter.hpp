@@ -1,6 +1,8 @@
 // G-code as GRBL 1.1 understands it for plotting: G0 G1 G2 G3 G4 G17 G20 G21 G28 G90 G91 G92,
-// M3 M5, words F I J K N P R S X Y Z, comments, modal state. Everything else answers GRBL's own
-// error numbers. Pure: no I/O, no time; the GRBL device feeds it one line at a time.
+// M0 M3 M5, words F I J K N P R S X Y Z, comments, modal state. The pen number for previews
+// comes from the writer's "; pen N" / "; change to pen N" comments (GRBL ignores comments).
+// Everything else answers GRBL's own error numbers. Pure: no I/O, no time; the GRBL device feeds it
+// one line at a time.
 #pragma once
 #include <string_view>
 #include <vector>

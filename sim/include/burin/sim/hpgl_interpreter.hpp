@@ -41,7 +41,8 @@ class HpglInterpreter {
 
   void initialize();                                      // IN
   int error() const { return static_cast<int>(error_); }  // last HP-GL error, kept until OE/IN
-  int pen() const { return pen_; }                        // 0 = no pen
+  void clear_error() { error_ = HpglError::none; }
+  int pen() const { return pen_; }  // 0 = no pen
   bool pen_down() const { return down_ && pen_ > 0; }
   Vec3 position() const { return pos_; }  // plotter units, z = 0
 

@@ -12,7 +12,7 @@ struct Vec3 {
 
 // One planner block. Moves carry their own pen state so the raster needs no modal replay.
 struct Block {
-  enum class Kind { move, dwell };
+  enum class Kind { move, dwell, pause };  // pause: M0, feed hold until cycle start '~'
   Kind kind = Kind::move;
   long source_line = 0;   // 1-based received line that commanded it
   Vec3 from, to;          // move: machine position before/after
