@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include <cstdio>
+#include <iterator>
 
 #include "burin/core/error.hpp"
 #include "burin/core/scene_io.hpp"
@@ -13,11 +14,20 @@ Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machin
   const Scene scene = load_scene(scene_path);
   std::vector<Mark> marks;
   {
+    // One shape at a time so the bar moves on scenes with many shapes.
     Progress progress("shapes", scene.shapes.size(), quiet);
-    progress.update(0, "hatching");
-    HatchStats hatch_stats;
-    marks = hatch_scene(scene, hatch, &hatch_stats);
-    progress.update(scene.shapes.size(), std::to_string(marks.size()) + " marks");
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+      Scene one;
+      one.canvas_width = scene.canvas_width;
+      one.canvas_height = scene.canvas_height;
+      one.source = scene.source;
+      one.shapes.push_back(scene.shapes[i]);
+      std::vector<Mark> part = hatch_scene(one, hatch);
+      for (Mark& m : part) m.shape_index = int(i);
+      marks.insert(marks.end(), std::make_move_iterator(part.begin()),
+                   std::make_move_iterator(part.end()));
+      progress.update(i + 1, std::to_string(marks.size()) + " marks");
+    }
   }
   Plan plan;
   {

@@ -1,0 +1,152 @@
+// burin gcode | hpgl | svg | stats, run as a subprocess.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace burin::output_cli_test {
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("burin-output-cli-" + std::to_string(::getpid()) + "-" + name))
+      .string();
+}
+
+// `cd DIR && burin ARGS`, capturing both streams.
+Outcome burin(const std::string& args, const std::string& dir = BURIN_SOURCE_DIR) {
+  static int n = 0;
+  const std::string base = temp("run" + std::to_string(n++));
+  const std::string cmd = "cd '" + dir + "' && '" + std::string(BURIN_EXE) + "' " + args + " >" +
+                          base + ".out 2>" + base + ".err </dev/null";
+  const int status = std::system(cmd.c_str());
+  Outcome r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  r.out = slurp(base + ".out");
+  r.err = slurp(base + ".err");
+  std::filesystem::remove(base + ".out");
+  std::filesystem::remove(base + ".err");
+  return r;
+}
+
+const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
+
+TEST(OutputCli, GcodeFromTheRepoRootAndFromElsewhereIsTheSame) {
+  const std::string a = temp("a.gcode"), b = temp("b.gcode");
+  const Outcome r1 =
+      burin("gcode configs/scenes/default.json -o " + a + " --machine generic-grbl-servo -q");
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const Outcome r2 = burin("gcode " + kScene + " -o " + b + " --machine generic-grbl-servo -q",
+                           std::filesystem::temp_directory_path().string());
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const std::string text = slurp(a);
+  EXPECT_EQ(text, slurp(b));  // deterministic, and the profile was found from /tmp too
+  EXPECT_NE(text.find("\nG21\nG90\n"), std::string::npos);
+  std::istringstream lines(text);
+  std::string line;
+  std::size_t count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_LE(line.size(), 80u) << line;
+    ++count;
+  }
+  EXPECT_GT(count, 100u);
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+TEST(OutputCli, BadProfileNamesTheKeyAndLeavesNoOutput) {
+  const std::string profile = temp("bad.toml"), out = temp("bad.gcode");
+  std::ofstream(profile) << "[machine]\nname = \"bad\"\ndraw_feed = \"12 furlong\"\n";
+  const Outcome r = burin("gcode " + kScene + " -o " + out + " --machine " + profile);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("machine.draw_feed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("burin: error:"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::ofstream(profile) << "[machine]\nname = \"bad\"\nspeed = 3\n";
+  const Outcome r2 = burin("gcode " + kScene + " -o " + out + " --machine " + profile);
+  EXPECT_NE(r2.code, 0);
+  EXPECT_NE(r2.err.find("machine.speed: unknown key"), std::string::npos) << r2.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(profile);
+}
+
+TEST(OutputCli, OversizePlotIsRefusedAndAnOldFileSurvives) {
+  const std::string out = temp("keep.gcode");
+  std::ofstream(out) << "keep\n";
+  const Outcome r = burin("gcode configs/scenes/illustration-a3.json -o " + out + " -q");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("exceeds paper A4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" mm along "), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out), "keep\n");
+  std::filesystem::remove(out);
+}
+
+TEST(OutputCli, HpglSvgAndStats) {
+  const std::string hpgl = temp("o.hpgl"), svg = temp("o.svg");
+  Outcome r = burin("hpgl configs/scenes/default.json -o " + hpgl + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h = slurp(hpgl);
+  EXPECT_EQ(h.rfind("IN;\nSP1;\nVS38;\n", 0), 0u);
+  EXPECT_NE(h.find("\nPU;SP0;\n"), std::string::npos);
+  r = burin("svg configs/scenes/default.json -o " + svg + " -q --machine hp7475a");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(svg).find("inkscape:groupmode=\"layer\" inkscape:label=\"pen 1\""),
+            std::string::npos);
+  r = burin("stats configs/scenes/default.json -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* field :
+       {"pen-down length", "pen-up travel", "pen lifts", "estimated time", "bytes"})
+    EXPECT_NE(r.out.find(field), std::string::npos) << field << "\n" << r.out;
+  r = burin("hpgl configs/scenes/default.json -o " + hpgl + " --machine generic-grbl-servo -q");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("grbl"), std::string::npos) << r.err;
+  std::filesystem::remove(hpgl);
+  std::filesystem::remove(svg);
+}
+
+TEST(OutputCli, OptionsAreChecked) {
+  const std::string out = temp("x.gcode");
+  Outcome r = burin("gcode configs/scenes/default.json -o " + out + " --passes many");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("--passes"), std::string::npos) << r.err;
+  r = burin("gcode configs/scenes/default.json -o " + out + " --paper B0");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("paper \"B0\""), std::string::npos) << r.err;
+  r = burin("gcode configs/scenes/default.json -o " + out + " --machine no-such-machine");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("looked in"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Fixed passes and ordering off still give a valid file.
+  r = burin("gcode configs/scenes/default.json -o " + out + " --passes 1 --no-optimize -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::filesystem::remove(out);
+}
+
+TEST(OutputCli, EveryCommandHasHelpWithExamples) {
+  for (const char* cmd : {"gcode", "hpgl", "svg", "stats"}) {
+    const Outcome r = burin(std::string(cmd) + " --help");
+    EXPECT_EQ(r.code, 0) << cmd;
+    EXPECT_NE(r.out.find("Examples:"), std::string::npos) << cmd;
+    EXPECT_NE(r.out.find("--machine"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace
+}  // namespace burin::output_cli_test
