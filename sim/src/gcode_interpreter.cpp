@@ -253,6 +253,16 @@ GrblStatus GcodeInterpreter::execute(std::string_view raw, long source_line,
   next.feed = feed;
   if (motion != -1) next.motion = motion;
 
+  // The pen meeting the paper leaves a dot even if nothing moves: a zero-length drawn move.
+  auto add_touch = [&] {
+    Block t;
+    t.source_line = source_line;
+    t.from = t.to = next.pos;
+    t.pen_down = true;
+    t.pen = pen_;
+    t.feed = profile_.draw_feed;
+    blocks.push_back(t);
+  };
   auto add_move = [&](Vec3 to, bool rapid, double f) {
     Block b;
     b.source_line = source_line;
@@ -267,7 +277,11 @@ GrblStatus GcodeInterpreter::execute(std::string_view raw, long source_line,
     b.pen = pen_;
     blocks.push_back(b);
     next.pos = to;
+    if (profile_.pen_lift == PenLift::z_axis && !pen_down_at(b.from.z) && pen_down_at(to.z))
+      add_touch();
   };
+  // Servo: the pen drops where it stands before any motion of this block.
+  if (profile_.pen_lift == PenLift::servo && !pen_down_in(m_) && pen_down_in(next)) add_touch();
 
   if (non_modal == 4) {
     Block b;

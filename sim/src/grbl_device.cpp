@@ -124,7 +124,7 @@ bool GrblDevice::within_travel(const Vec3& p) const {
 void GrblDevice::on_done(const Block& b) {
   if (b.kind != Block::Kind::move) return;
   ++stats_.moves_executed;
-  if (b.from.x != b.to.x || b.from.y != b.to.y)
+  if (b.pen_down || b.from.x != b.to.x || b.from.y != b.to.y)
     executed_.push_back(
         ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
 }

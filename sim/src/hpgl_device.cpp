@@ -143,7 +143,7 @@ void HpglDevice::flow_control(double now) {
 void HpglDevice::on_done(const Block& b) {
   if (b.kind != Block::Kind::move) return;
   ++stats_.moves_executed;
-  if (b.from.x != b.to.x || b.from.y != b.to.y)
+  if (b.pen_down || b.from.x != b.to.x || b.from.y != b.to.y)
     executed_.push_back(
         ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
 }

@@ -110,6 +110,14 @@ HpglError HpglInterpreter::execute(std::string_view instruction, long source_lin
     b.from = b.to = pos_;
     b.seconds = pen_down() ? profile_.pen_down_delay : profile_.pen_up_delay;
     out.push_back(b);
+    if (!pen_down()) return;
+    Block touch;  // the pen meeting the paper leaves a dot even if nothing moves
+    touch.source_line = source_line;
+    touch.from = touch.to = pos_;
+    touch.pen_down = true;
+    touch.pen = pen_;
+    touch.feed = velocity_ * 600.0;
+    out.push_back(touch);
   };
   auto move_through = [&](const std::vector<double>& xy) {
     if (xy.size() % 2 != 0) return fail(HpglError::wrong_parameter_count);

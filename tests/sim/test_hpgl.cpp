@@ -24,8 +24,15 @@ TEST(HpglInterpreter, PenStateMovesAndRelativeMode) {
   std::vector<Block> b;
   EXPECT_EQ(h.execute_text("IN;SP1;PU100,200;PD300,200,300,400;PR10,0;PU;SP0;PD0,0;", 1, b), 0);
   std::vector<Block> moves;
-  for (const Block& x : b)
-    if (x.kind == Block::Kind::move) moves.push_back(x);
+  int touches = 0;
+  for (const Block& x : b) {
+    if (x.kind != Block::Kind::move) continue;
+    if (x.from.x == x.to.x && x.from.y == x.to.y && x.pen_down)
+      ++touches;  // the pen meeting the paper: a dot
+    else
+      moves.push_back(x);
+  }
+  EXPECT_EQ(touches, 1);
   ASSERT_EQ(moves.size(), 5u);
   EXPECT_FALSE(moves[0].pen_down);
   EXPECT_TRUE(moves[1].pen_down);
