@@ -49,6 +49,20 @@ void write_polyline_path(std::ostream& out, const Polyline& line, bool closed) {
   if (closed) out << "Z";
 }
 
+// One group of unfilled outlines: every shape's mask curves or barrier curves.
+void write_outlines(std::ostream& out, const char* id, const char* colour, const char* width,
+                    const Scene& scene, std::vector<Polyline> HatchingShape::*curves, bool closed) {
+  out << "<g id=\"" << id << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << width
+      << "\">\n";
+  for (const HatchingShape& s : scene.shapes)
+    for (const Polyline& c : s.*curves) {
+      out << "<path d=\"";
+      write_polyline_path(out, c, closed);
+      out << "\"/>\n";
+    }
+  out << "</g>\n";
+}
+
 }  // namespace
 
 void write_marks_json(std::ostream& out, const std::vector<Mark>& marks) {
@@ -130,21 +144,8 @@ void write_marks_svg(std::ostream& out, const std::vector<Mark>& marks, const Sc
       << "mm\" viewBox=\"0 0 " << w << " " << h << "\">\n"
       << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#ffffff\"/>\n";
   if (options.show_mask) {
-    out << "<g id=\"masks\" fill=\"none\" stroke=\"#3a7bd5\" stroke-width=\"0.2\">\n";
-    for (const HatchingShape& s : scene.shapes)
-      for (const Polyline& c : s.mask) {
-        out << "<path d=\"";
-        write_polyline_path(out, c, true);
-        out << "\"/>\n";
-      }
-    out << "</g>\n<g id=\"barriers\" fill=\"none\" stroke=\"#e03c31\" stroke-width=\"0.3\">\n";
-    for (const HatchingShape& s : scene.shapes)
-      for (const Polyline& b : s.barriers) {
-        out << "<path d=\"";
-        write_polyline_path(out, b, false);
-        out << "\"/>\n";
-      }
-    out << "</g>\n";
+    write_outlines(out, "masks", "#3a7bd5", "0.2", scene, &HatchingShape::mask, true);
+    write_outlines(out, "barriers", "#e03c31", "0.3", scene, &HatchingShape::barriers, false);
   }
   out << "<g id=\"marks\" stroke=\"none\">\n";
   for (const Mark& m : marks) {
