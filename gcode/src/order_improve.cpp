@@ -3,7 +3,9 @@
 // of the tour also reverses every item in it, which is allowed.
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 
 #include "burin/gcode/order.hpp"
@@ -60,13 +62,19 @@ class Tour {
   // Edges a->b and c->d (b follows a, d follows c, same walking direction) become a-c and b-d:
   // the stretch b..c is reversed (or, cheaper and equivalent, everything else).
   void two_opt(std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
-    if (next(a, 1) == b) {
+    (void)d;
+    if (next(a, 1) == b)
       reverse(pos_[b], pos_[c]);
-    } else {  // walking backward: in array order d, c, ..., b, a
-      (void)d;
-      reverse(pos_[c], pos_[b]);
-    }
+    else
+      reverse(pos_[c], pos_[b]);  // walking backward: in array order d, c, ..., b, a
   }
+  // Items a two_opt(a, b, c, d) would move (the shorter side).
+  std::size_t reversal_length(std::size_t a, std::size_t b, std::size_t c) const {
+    const std::size_t len =
+        next(a, 1) == b ? (pos_[c] + n_ - pos_[b]) % n_ + 1 : (pos_[b] + n_ - pos_[c]) % n_ + 1;
+    return std::min(len, n_ - len);
+  }
+  std::size_t work() const { return work_; }
 
   std::vector<OrderStep> steps_from_home() const {
     std::vector<OrderStep> out;
@@ -87,6 +95,7 @@ class Tour {
       const std::size_t ni = (j + 1) % n_, nj = (i + n_ - 1) % n_;
       i = ni, j = nj, len = n_ - len;
     }
+    work_ += len;
     for (std::size_t s = 0; s < len / 2; ++s) {
       const std::size_t pi = (i + s) % n_, pj = (j + n_ - s) % n_;
       std::swap(tour_[pi], tour_[pj]);
@@ -100,6 +109,7 @@ class Tour {
   std::vector<Vec2> ends_;
   std::vector<std::size_t> tour_, pos_;
   std::vector<char> flip_;
+  std::size_t work_ = 0;  // items moved by reversals, for the work budget
 };
 
 class Improver {
@@ -109,6 +119,10 @@ class Improver {
     build_neighbours();
     start_ = std::chrono::steady_clock::now();
     budget_ = options.evaluations_per_item * tour.size();
+    // Long reversals dominate on big tours; skip moves that would move more than this.
+    max_reversal_ = options.max_reversal   ? options.max_reversal
+                    : tour.size() <= 20000 ? tour.size()
+                                           : std::size_t(30 * std::sqrt(double(tour.size())));
   }
 
   void run() {
@@ -147,7 +161,7 @@ class Improver {
   }
 
   bool out_of_budget() {
-    if (report_.evaluations >= budget_) return report_.budget_exhausted = true;
+    if (report_.evaluations + t_.work() >= budget_) return report_.budget_exhausted = true;
     if ((report_.evaluations & 1023) == 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
             options_.max_seconds)
@@ -185,7 +199,7 @@ class Improver {
     const std::size_t d = t_.next(c, dir);
     const double gain = d12 + distance(t_.exit(c, dir), t_.entry(d, dir)) - d13 -
                         distance(t_.entry(b, dir), t_.entry(d, dir));
-    if (gain <= kEps) return false;
+    if (gain <= kEps || t_.reversal_length(a, b, c) > max_reversal_) return false;
     t_.two_opt(a, b, c, d);
     ++report_.two_opt_moves;
     touched_.insert(touched_.end(), {b, c, d});
@@ -210,7 +224,9 @@ class Improver {
                                distance(t_.exit(far, sdir), t_.entry(q, sdir)) -
                                distance(t_.exit(p, sdir), t_.entry(q, sdir));
         const double inserted = d13 + distance(t_.exit(far, sdir), t_.entry(b, dir)) - d12;
-        if (removed - inserted > kEps) {
+        // The moves reverse about the stretch between S and the target edge.
+        const std::size_t apart = std::min(t_.steps(b, c, dir), t_.steps(c, a, dir));
+        if (removed - inserted > kEps && apart <= max_reversal_) {
           insert_stretch(a, b, c, far, sdir == dir, dir);
           ++report_.or_opt_moves;
           touched_.insert(touched_.end(), {p, q, c, far, b});
@@ -250,7 +266,7 @@ class Improver {
   std::vector<bool> in_queue_;
   std::vector<std::size_t> neighbours_, touched_;
   std::chrono::steady_clock::time_point start_;
-  std::size_t budget_ = 0;
+  std::size_t budget_ = 0, max_reversal_ = 0;
 };
 
 }  // namespace

@@ -2,8 +2,9 @@
 // both ends, then 2-opt and Or-opt (segments of 1..3 items, either direction) on neighbour
 // lists (nanoflann k-d tree), with don't-look bits. Items may be drawn reversed.
 //
-// Determinism: the improvement pass stops on a work budget (candidate evaluations, scaled to
-// the number of items), so the same input gives the same order on any machine. The clock cap
+// Determinism: the improvement pass stops on a work budget (candidate evaluations plus items
+// moved by reversals, scaled to the number of items), so the same input gives the same order
+// on any machine. The clock cap
 // (max_seconds) is only a safety net; report->time_capped says when it fired.
 #pragma once
 #include <cstddef>
@@ -23,8 +24,10 @@ struct OrderStep {
 
 struct ImproveOptions {
   double max_seconds = 1.0;                 // s, safety cap
-  std::size_t evaluations_per_item = 3000;  // work budget = this x items
+  std::size_t evaluations_per_item = 1000;  // work budget = this x items
   int neighbours = 8;                       // candidate endpoints per endpoint
+  std::size_t max_reversal = 0;  // items one move may reverse; 0 = auto (any up to 20k items,
+                                 // else 30 sqrt(n)): long reversals dominate big tours
 };
 struct ImproveReport {
   std::size_t two_opt_moves = 0, or_opt_moves = 0, evaluations = 0;
