@@ -149,6 +149,25 @@ TEST_F(HatchCli, UsageErrors) {
   EXPECT_EQ(files_in_dir(), 0u);
 }
 
+TEST_F(HatchCli, ProgressGoesToStderrAsPlainLinesWhenPiped) {
+  const CliRun r = run_burin("hatch " + kData + "/scenes/square.json -o " + out("m.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("progress: 100% 1/1 shapes"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);  // no bar redraws into a pipe
+  EXPECT_EQ(r.out, "");                            // stdout stays clean without --stats
+}
+
+TEST_F(HatchCli, StepOverrideIsBounded) {
+  const CliRun tiny =
+      run_burin("hatch " + kData + "/scenes/square.json -o " + out("m.json") + " --step 0.001");
+  EXPECT_NE(tiny.code, 0);
+  EXPECT_NE(tiny.err.find("--step: expected at least 0.01 mm"), std::string::npos) << tiny.err;
+  EXPECT_FALSE(fs::exists(out("m.json")));
+  const CliRun fine = run_burin("hatch " + kData + "/scenes/square.json -q -o " + out("m.json") +
+                                " --step 0.5 --stats");
+  EXPECT_EQ(fine.code, 0) << fine.err;
+}
+
 TEST_F(HatchCli, ImportWritesASceneThatLoadsLikeTheDrawing) {
   const CliRun r = run_burin("import " + kData + "/inkscape/torso.svg -o " + out("scene.json"));
   ASSERT_EQ(r.code, 0) << r.err;
