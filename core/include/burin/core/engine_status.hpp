@@ -13,6 +13,8 @@ enum class EngineStatus : std::uint8_t {
   too_many_marks = 4,       // mark capacity reached
   invalid_shape = 5,        // empty grid, non-positive spacing, bbox of zero size
   sink_stopped = 6,         // the mark sink asked to stop
+  mask_too_complex = 7,     // one integration step crosses more mask edges than the engine tracks
+  streamline_too_long = 8,  // one streamline outgrew its buffer (bbox perimeter-based bound)
 };
 
 // Human-readable description, never null ("unknown status" for numbers not in the table).

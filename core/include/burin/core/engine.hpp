@@ -1,0 +1,45 @@
+// The streamline engine (paper Section 6): one hatching shape in, marks out through a MarkSink.
+// All working memory comes from one caller-owned arena of engine_bytes_needed() bytes; while it
+// runs the engine allocates nothing and throws nothing. Built with -fno-exceptions -fno-rtti.
+#pragma once
+#include <cstddef>
+
+#include "burin/core/engine_status.hpp"
+#include "burin/core/hatch.hpp"
+#include "burin/core/mark.hpp"
+#include "burin/core/scene.hpp"
+
+namespace burin {
+
+struct EngineOptions {
+  Seeding seeding = Seeding::neighbour;
+  double step = 0;           // mm; 0 = the shape's step, or its smallest spacing when that is 0 too
+  int shape_index = 0;       // copied into every MarkView
+  bool clip_to_mask = true;  // false only for tests that inspect raw streamlines
+  std::size_t max_points = 0;  // 0 = sized from the shape; a smaller cap (tests) ends the run
+                               // with too_many_points when reached
+};
+
+struct EngineRun {
+  EngineStatus status = EngineStatus::ok;
+  std::size_t marks = 0;        // marks emitted (pieces after clipping to the mask)
+  std::size_t points = 0;       // points emitted
+  std::size_t streamlines = 0;  // streamlines accepted (before clipping)
+  std::size_t seeds_tried = 0;  // seeds popped from all queues
+  std::size_t arena_used = 0;   // bytes of the arena actually carved
+};
+
+// Exact number of arena bytes run_engine() carves for this shape and these options;
+// 0 when the shape is invalid (run_engine then reports invalid_shape).
+std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options);
+
+// Hatches one shape. `arena` must be at least engine_bytes_needed() bytes (any alignment; the
+// engine aligns inside it). Marks are handed to `sink` as they are finished.
+EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
+                     std::size_t arena_bytes, const MarkSink& sink);
+
+// The integration step the engine will use (mm): options.step, else shape.step, else the
+// smallest spacing value of the field.
+double engine_step(const HatchingShape& shape, const EngineOptions& options);
+
+}  // namespace burin

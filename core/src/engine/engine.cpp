@@ -1,0 +1,189 @@
+// Plan, memory layout and the run loop of the streamline engine.
+#include <algorithm>
+#include <cmath>
+
+#include "burin/core/dead_grid.hpp"
+#include "engine_internal.hpp"
+
+namespace burin {
+
+double engine_step(const HatchingShape& shape, const EngineOptions& options) {
+  if (options.step > 0) return options.step;
+  if (shape.step > 0) return shape.step;
+  double lo = 0;
+  for (double s : shape.spacing.values)
+    if (s > 0 && (lo == 0 || s < lo)) lo = s;
+  return lo;
+}
+
+namespace engine {
+
+namespace {
+constexpr double kMaxCount = 1e12;  // beyond this a capacity is absurd; bytes_needed says so
+
+std::size_t to_count(double v) {
+  return static_cast<std::size_t>(std::min(std::ceil(v), kMaxCount));
+}
+
+bool finite(Vec2 p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
+
+template <class F>
+void for_each_barrier_segment(const HatchingShape& shape, F&& f) {
+  for (const Polyline& b : shape.barriers)
+    for (std::size_t i = 1; i < b.size(); ++i)
+      if (!(b[i - 1] == b[i]) && finite(b[i - 1]) && finite(b[i])) f(b[i - 1], b[i]);
+}
+}  // namespace
+
+bool make_plan(const HatchingShape& s, const EngineOptions& options, Plan& plan) {
+  const std::size_t cells = std::size_t(std::max(s.cols, 0)) * std::size_t(std::max(s.rows, 0));
+  const double W = s.bbox.width(), H = s.bbox.height();
+  if (s.cols <= 0 || s.rows <= 0 || !(W > 0) || !(H > 0) || !std::isfinite(W) ||
+      !std::isfinite(H) || s.width.size() != cells || s.spacing.size() != cells ||
+      s.direction.size() != cells)
+    return false;
+  plan = Plan{};
+  plan.cells = cells;
+  plan.min_spacing = s.spacing.values[0];
+  plan.max_spacing = s.spacing.values[0];
+  for (double v : s.spacing.values) {
+    if (!(v > 0) || !std::isfinite(v)) return false;
+    plan.min_spacing = std::min(plan.min_spacing, v);
+    plan.max_spacing = std::max(plan.max_spacing, v);
+  }
+  for (double v : s.width.values)
+    if (!std::isfinite(v)) return false;
+  plan.constant_spacing = plan.min_spacing == plan.max_spacing;
+  plan.step = engine_step(s, options);
+  if (!(plan.step > 0) || !std::isfinite(plan.step)) return false;
+
+  // Points of different streamlines stay more than d_test apart, so streamlines pack at most
+  // like strips d_test wide; 1.5x covers tapered ends and short pieces near barriers.
+  const double dtest = 0.5 * plan.min_spacing;
+  const double strips = (W + 2 * dtest) * (H + 2 * dtest) / (dtest * plan.step);
+  plan.point_capacity = to_count(1.5 * strips + 1024);
+  if (options.max_points > 0)
+    plan.point_capacity = std::min(plan.point_capacity, options.max_points);
+  plan.line_capacity = std::min(plan.point_capacity, to_count(8 * (W + H) / plan.step + 64));
+  if (options.seeding == Seeding::neighbour) plan.neighbour_capacity = 2 * plan.point_capacity;
+  if (options.seeding == Seeding::line)
+    plan.line_seed_capacity = 2 * to_count(std::hypot(W, H) / plan.min_spacing) + 3;
+
+  std::size_t dda = 0;
+  SegmentGrid probe;
+  probe.set_geometry(s.bbox.x0, s.bbox.y0, s.cell_w(), s.cell_h(), s.cols, s.rows);
+  for_each_barrier_segment(s, [&](Vec2 a, Vec2 b) {
+    ++plan.barrier_segments;
+    plan.barrier_entries += probe.entries_bound(a, b);
+    dda += probe.entries_bound(a, b) / 9;
+  });
+  if (plan.barrier_segments > 0) plan.secondary_capacity = 4 * dda + 16;
+  return true;
+}
+
+void Engine::set_geometry() {
+  const BBox& b = shape_.bbox;
+  barrier_grid_.set_geometry(b.x0, b.y0, shape_.cell_w(), shape_.cell_h(), shape_.cols,
+                             shape_.rows);
+  occupancy_.set_geometry(b.x0, b.y0, b.width(), b.height(), plan_.min_spacing);
+  mask_.set_geometry(b.x0, b.y0, occupancy_.cell(), occupancy_.cols(), occupancy_.rows());
+}
+
+void Engine::carve(Carver& carver) {
+  const bool barriers = plan_.barrier_segments > 0;
+  dead_ = barriers ? carver.take<std::uint8_t>(plan_.cells) : nullptr;
+  secondary_per_cell_ = barriers ? carver.take<std::uint8_t>(plan_.cells) : nullptr;
+  barrier_segments_ = carver.take<Segment>(plan_.barrier_segments);
+  barrier_grid_.carve(carver, plan_.barrier_segments, plan_.barrier_entries);
+  mask_.carve(carver, shape_, mask_.entries_bound(shape_));
+  occupancy_.carve(carver, plan_.point_capacity);
+  const std::size_t buffer = 2 * plan_.line_capacity + 1;
+  points_ = carver.take<MarkPoint>(buffer);
+  spacing_ = carver.take<double>(buffer);
+  dirs_ = carver.take<Vec2>(buffer);
+  neighbours_ = carver.take<Candidate>(plan_.neighbour_capacity);
+  line_seeds_ = carver.take<Vec2>(plan_.line_seed_capacity);
+  secondary_ = carver.take<SecondarySeed>(plan_.secondary_capacity);
+}
+
+void Engine::build() {
+  std::size_t n = 0;
+  for_each_barrier_segment(shape_, [&](Vec2 a, Vec2 b) { barrier_segments_[n++] = {a, b}; });
+  barrier_grid_.build(barrier_segments_, n);
+  if (dead_ != nullptr) {
+    for (std::size_t i = 0; i < plan_.cells; ++i) dead_[i] = secondary_per_cell_[i] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      dda_cells(barrier_segments_[i].a, barrier_segments_[i].b, shape_.bbox, shape_.cols,
+                shape_.rows, [&](int c, int r) {
+                  dead_[std::size_t(r) * std::size_t(shape_.cols) + std::size_t(c)] = 1;
+                });
+  }
+  sampler_.init(shape_, dead_, barriers());
+  mask_.build(shape_);
+  occupancy_.clear();
+  grid_seeds_.init(shape_.bbox, plan_.step);
+  if (options_.seeding == Seeding::line) build_line_seeds();
+}
+
+std::size_t Engine::field_cell(Vec2 p) const {
+  return std::size_t(sampler_.cell_row(p.y)) * std::size_t(shape_.cols) +
+         std::size_t(sampler_.cell_col(p.x));
+}
+
+EngineStatus Engine::run(const MarkSink& sink) {
+  sink_ = &sink;
+  Vec2 p;
+  const Known* data = nullptr;
+  while (next_seed(p, data)) {
+    const EngineStatus st = try_seed(p, data);
+    if (st != EngineStatus::ok) return st;
+  }
+  return EngineStatus::ok;
+}
+
+}  // namespace engine
+
+namespace {
+std::size_t layout_size(const HatchingShape& shape, const EngineOptions& options,
+                        const engine::Plan& plan) {
+  engine::Engine e(shape, options, plan);
+  e.set_geometry();
+  engine::Carver measure(nullptr, 0);
+  e.carve(measure);
+  return measure.overflowed() ? SIZE_MAX : measure.used();
+}
+}  // namespace
+
+std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options) {
+  engine::Plan plan;
+  if (!engine::make_plan(shape, options, plan)) return 0;
+  return layout_size(shape, options, plan);
+}
+
+EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
+                     std::size_t arena_bytes, const MarkSink& sink) {
+  EngineRun result;
+  engine::Plan plan;
+  if (!engine::make_plan(shape, options, plan)) {
+    result.status = EngineStatus::invalid_shape;
+    return result;
+  }
+  engine::Engine e(shape, options, plan);
+  e.set_geometry();
+  engine::Carver carver(arena, arena_bytes);
+  e.carve(carver);
+  if (carver.overflowed() || arena == nullptr) {
+    result.status = EngineStatus::arena_exhausted;
+    return result;
+  }
+  e.build();
+  const EngineStatus st = e.run(sink);
+  result = e.stats();
+  result.status = st;
+  result.arena_used = carver.used();
+  return result;
+}
+
+}  // namespace burin

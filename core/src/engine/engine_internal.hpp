@@ -1,0 +1,127 @@
+// The engine's working state, shared by its translation units (layout, tracing, seeding,
+// clipping). Everything here lives in the caller's arena; nothing owns heap memory.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "arena.hpp"
+#include "burin/core/engine.hpp"
+#include "field_sampler.hpp"
+#include "mask_test.hpp"
+#include "occupancy.hpp"
+#include "segment_grid.hpp"
+
+namespace burin::engine {
+
+// Capacities and sizes derived from the shape alone, before any memory exists.
+struct Plan {
+  double step = 0;                          // mm
+  double min_spacing = 0, max_spacing = 0;  // mm
+  bool constant_spacing = false;
+  std::size_t cells = 0;             // field cells
+  std::size_t barrier_segments = 0;  // non-degenerate barrier segments
+  std::size_t barrier_entries = 0;   // collider bin entries, upper bound
+  std::size_t mask_entries = 0;      // mask bin entries, upper bound
+  std::size_t point_capacity = 0;    // occupancy points (all streamlines)
+  std::size_t line_capacity = 0;     // points per streamline direction
+  std::size_t neighbour_capacity = 0;
+  std::size_t line_seed_capacity = 0;
+  std::size_t secondary_capacity = 0;
+};
+
+// Data a streamline carries where the field is indeterminate (6.5); stored with secondary seeds.
+struct Known {
+  double width = 0;    // mm
+  double spacing = 0;  // mm
+  Vec2 dir;            // unit, signed along the streamline
+};
+
+struct SecondarySeed {
+  Vec2 p;
+  Known data;
+};
+
+struct Candidate {  // neighbour seed (float keeps the queue small; 0.1 um at 1 m)
+  float x, y;
+};
+
+// Coarse-to-fine seed grids (Section 6, after Suggestive Hatching): level k has vertex spacing
+// step * 2^k; each finer level skips the vertices the coarser ones already gave.
+class GridSeeds {
+ public:
+  void init(const BBox& box, double step);
+  bool next(Vec2& p);
+
+ private:
+  BBox box_;
+  double step_ = 1;
+  int level_ = 0;
+  long i_ = 0, j_ = 0, ni_ = 0, nj_ = 0;
+  bool coarsest_ = true, done_ = false;
+  void start_level();
+};
+
+class Engine {
+ public:
+  Engine(const HatchingShape& shape, const EngineOptions& options, const Plan& plan)
+      : shape_(shape), options_(options), plan_(plan) {}
+  void set_geometry();
+  void carve(Carver& carver);
+  void build();
+  EngineStatus run(const MarkSink& sink);
+  EngineRun stats() const { return stats_; }
+
+ private:
+  // seeding.cpp
+  bool next_seed(Vec2& p, const Known*& data);
+  void build_line_seeds();
+  EngineStatus push_neighbour_candidates(std::size_t lo, std::size_t hi);
+  // trace.cpp
+  EngineStatus try_seed(Vec2 p, const Known* data);
+  EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
+  void add_secondary_candidates(Vec2 q, const Known& k);
+  int self_gap(double spacing) const;
+  // clip.cpp
+  EngineStatus emit(std::size_t lo, std::size_t hi);
+  void emit_range(std::size_t first, std::size_t last);
+
+  const SegmentGrid* barriers() const {
+    return plan_.barrier_segments > 0 ? &barrier_grid_ : nullptr;
+  }
+  std::size_t field_cell(Vec2 p) const;
+
+  const HatchingShape& shape_;
+  const EngineOptions& options_;
+  const Plan& plan_;
+  const MarkSink* sink_ = nullptr;
+  EngineRun stats_;
+
+  FieldSampler sampler_;
+  std::uint8_t* dead_ = nullptr;                // per field cell (only with barriers)
+  std::uint8_t* secondary_per_cell_ = nullptr;  // secondary seeds placed in each dead cell
+  Segment* barrier_segments_ = nullptr;
+  SegmentGrid barrier_grid_;
+  MaskTest mask_;
+  Occupancy occupancy_;
+
+  // The streamline in progress: index line_capacity is the seed, forward grows up, backward
+  // down; per point the mark point (width already tapered), the spacing and the direction.
+  MarkPoint* points_ = nullptr;
+  double* spacing_ = nullptr;
+  Vec2* dirs_ = nullptr;
+
+  Candidate* neighbours_ = nullptr;
+  std::size_t neighbour_head_ = 0, neighbour_tail_ = 0;
+  Vec2* line_seeds_ = nullptr;
+  std::size_t line_seed_head_ = 0, line_seed_count_ = 0;
+  SecondarySeed* secondary_ = nullptr;
+  std::size_t secondary_head_ = 0, secondary_tail_ = 0;
+  GridSeeds grid_seeds_;
+  bool centre_tried_ = false;
+  std::int32_t next_line_ = 0;
+};
+
+// The per-point capacity bound used by make_plan (exposed for tests of the bound).
+bool make_plan(const HatchingShape& shape, const EngineOptions& options, Plan& plan);
+
+}  // namespace burin::engine

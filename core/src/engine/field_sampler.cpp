@@ -1,0 +1,129 @@
+#include "field_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace burin::engine {
+
+bool tensor_direction(double xx, double xy, double yy, Vec2& dir) {
+  const double half_diff = 0.5 * (xx - yy);
+  const double root = std::sqrt(half_diff * half_diff + xy * xy);
+  const double scale = std::fabs(xx) + std::fabs(yy) + std::fabs(xy);
+  if (!(root > 1e-9 * scale) || !(scale > 0)) return false;
+  const double major = 0.5 * (xx + yy) + root;
+  // Of the two algebraically equal eigenvector forms, take the better conditioned one.
+  Vec2 v = xx >= yy ? Vec2{major - yy, xy} : Vec2{xy, major - xx};
+  const double len = length(v);
+  if (!(len > 0)) return false;
+  dir = v * (1.0 / len);
+  return true;
+}
+
+void FieldSampler::init(const HatchingShape& shape, const std::uint8_t* dead,
+                        const SegmentGrid* barriers) {
+  width_ = shape.width.values.data();
+  spacing_ = shape.spacing.values.data();
+  dir_ = shape.direction.values.data();
+  dead_ = dead;
+  barriers_ = barriers != nullptr && !barriers->empty() ? barriers : nullptr;
+  x0_ = shape.bbox.x0;
+  y0_ = shape.bbox.y0;
+  cw_ = shape.cell_w();
+  ch_ = shape.cell_h();
+  cols_ = shape.cols;
+  rows_ = shape.rows;
+}
+
+int FieldSampler::cell_col(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, cols_ - 1);
+}
+int FieldSampler::cell_row(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, rows_ - 1);
+}
+
+FieldSample FieldSampler::sample(Vec2 p) const {
+  const double u = (p.x - x0_) / cw_ - 0.5, v = (p.y - y0_) / ch_ - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const double fx = u - fu, fy = v - fv;
+  const int i0 = static_cast<int>(fu), j0 = static_cast<int>(fv);
+  int col[4], row[4];
+  for (int k = 0; k < 4; ++k) {
+    col[k] = std::clamp(i0 + (k & 1), 0, cols_ - 1);
+    row[k] = std::clamp(j0 + (k >> 1), 0, rows_ - 1);
+  }
+  std::size_t idx[4];
+  for (int k = 0; k < 4; ++k)
+    idx[k] = std::size_t(row[k]) * std::size_t(cols_) + std::size_t(col[k]);
+  double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+
+  bool ok[4] = {true, true, true, true};
+  int valid = 4;
+  if (dead_ != nullptr) {
+    // A barrier can hide a centre only if it is stored in one of the four bins (3x3 dilation).
+    bool near_barrier = false;
+    if (barriers_ != nullptr)
+      for (int k = 0; k < 4; ++k)
+        near_barrier = near_barrier || !barriers_->bin_empty(col[k], row[k]);
+    valid = 0;
+    for (int k = 0; k < 4; ++k) {
+      ok[k] = dead_[idx[k]] == 0;
+      if (ok[k] && near_barrier) {
+        const Vec2 c{x0_ + (col[k] + 0.5) * cw_, y0_ + (row[k] + 0.5) * ch_};
+        const Vec2 d = c - p;  // extended by 1.001 both ways, erring on the blocked side
+        ok[k] = !barriers_->blocked(p - d * 0.001, c + d * 0.001);
+      }
+      valid += ok[k] ? 1 : 0;
+    }
+  }
+
+  FieldSample s;
+  if (valid == 0) return s;
+  if (valid < 4) {
+    int a = -1, b = -1;
+    for (int k = 0; k < 4; ++k)
+      if (ok[k]) (a < 0 ? a : b) = k;
+    const bool same_col = valid == 2 && (a & 1) == (b & 1);
+    const bool same_row = valid == 2 && (a >> 1) == (b >> 1);
+    for (int k = 0; k < 4; ++k) w[k] = 0;
+    if (valid == 1) {
+      w[a] = 1;
+    } else if (same_col) {  // vertical neighbours: linear in y
+      w[a] = 1 - fy;
+      w[b] = fy;
+    } else if (same_row) {  // horizontal neighbours: linear in x
+      w[a] = 1 - fx;
+      w[b] = fx;
+    } else {  // three cells, or two diagonal ones: inverse-distance weighting
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) {
+        if (!ok[k]) continue;
+        const double dx = (k & 1) - fx, dy = (k >> 1) - fy;
+        const double dist = std::hypot(dx * cw_, dy * ch_);
+        if (dist < 1e-12) {
+          for (int m = 0; m < 4; ++m) w[m] = 0;
+          w[k] = 1;
+          sum = 1;
+          break;
+        }
+        w[k] = 1 / dist;
+        sum += w[k];
+      }
+      for (int k = 0; k < 4; ++k) w[k] /= sum;
+    }
+  }
+  double xx = 0, xy = 0, yy = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (w[k] == 0) continue;
+    s.width += w[k] * width_[idx[k]];
+    s.spacing += w[k] * spacing_[idx[k]];
+    const Tensor& t = dir_[idx[k]];
+    xx += w[k] * t.xx;
+    xy += w[k] * t.xy;
+    yy += w[k] * t.yy;
+  }
+  s.valid = true;
+  s.dir_valid = tensor_direction(xx, xy, yy, s.dir);
+  return s;
+}
+
+}  // namespace burin::engine

@@ -1,0 +1,46 @@
+// Sampling width, spacing and direction at a point (paper 6.3): bilinear between the four
+// surrounding cell centres, minus disqualified cells (dead cells, and cells whose centre the
+// barriers hide from the point); three valid cells -> distance weighting, two sharing a column
+// or row -> linear, two diagonal -> distance weighting, one -> its value, none -> indeterminate.
+#pragma once
+#include <cstdint>
+
+#include "burin/core/scene.hpp"
+#include "segment_grid.hpp"
+
+namespace burin::engine {
+
+struct FieldSample {
+  double width = 0;        // mm
+  double spacing = 0;      // mm
+  Vec2 dir;                // unit major eigenvector of the tensor; its sign is arbitrary
+  bool valid = false;      // false: indeterminate space (all four cells disqualified)
+  bool dir_valid = false;  // false: isotropic tensor, no preferred direction
+};
+
+// Unit major eigenvector of [xx xy; xy yy]; false when the tensor is (nearly) isotropic.
+bool tensor_direction(double xx, double xy, double yy, Vec2& dir);
+
+class FieldSampler {
+ public:
+  void init(const HatchingShape& shape, const std::uint8_t* dead, const SegmentGrid* barriers);
+  FieldSample sample(Vec2 p) const;
+  // Field cell containing p, clamped to the grid.
+  int cell_col(double x) const;
+  int cell_row(double y) const;
+  bool dead_at(Vec2 p) const {
+    return dead_ != nullptr &&
+           dead_[std::size_t(cell_row(p.y)) * std::size_t(cols_) + std::size_t(cell_col(p.x))] != 0;
+  }
+
+ private:
+  const double* width_ = nullptr;
+  const double* spacing_ = nullptr;
+  const Tensor* dir_ = nullptr;
+  const std::uint8_t* dead_ = nullptr;
+  const SegmentGrid* barriers_ = nullptr;
+  double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1;
+  int cols_ = 0, rows_ = 0;
+};
+
+}  // namespace burin::engine

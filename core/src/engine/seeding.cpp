@@ -1,0 +1,154 @@
+// Where streamlines start: the paper's coarse-to-fine grid queue and secondary queue (6, 6.5),
+// its line-based stopgap (8.2), and neighbour seeding (Jobard-Lefer 1997) on top of both.
+#include <algorithm>
+#include <cmath>
+
+#include "engine_internal.hpp"
+
+namespace burin::engine {
+
+namespace {
+Vec2 perp(Vec2 v) {
+  return {-v.y, v.x};
+}
+}  // namespace
+
+void GridSeeds::init(const BBox& box, double step) {
+  box_ = box;
+  step_ = step;
+  const double extent = std::max(box.width(), box.height());
+  level_ = 0;
+  while (level_ < 40 && step * std::ldexp(1.0, level_) < extent) ++level_;
+  coarsest_ = true;
+  done_ = false;
+  start_level();
+}
+
+void GridSeeds::start_level() {
+  const double c = step_ * std::ldexp(1.0, level_);
+  ni_ = static_cast<long>(std::floor(box_.width() / c + 1e-9)) + 1;
+  nj_ = static_cast<long>(std::floor(box_.height() / c + 1e-9)) + 1;
+  i_ = 0;
+  j_ = 0;
+}
+
+bool GridSeeds::next(Vec2& p) {
+  while (!done_) {
+    if (j_ >= nj_) {
+      if (level_ == 0) {
+        done_ = true;
+        return false;
+      }
+      --level_;
+      coarsest_ = false;
+      start_level();
+      continue;
+    }
+    const long i = i_, j = j_;
+    if (++i_ >= ni_) {
+      i_ = 0;
+      ++j_;
+    }
+    if (!coarsest_ && i % 2 == 0 && j % 2 == 0) continue;  // a coarser level had it
+    const double c = step_ * std::ldexp(1.0, level_);
+    p = {box_.x0 + static_cast<double>(i) * c, box_.y0 + static_cast<double>(j) * c};
+    return true;
+  }
+  return false;
+}
+
+void Engine::build_line_seeds() {
+  // Walk perpendicular to the field from the bbox centre, one local spacing per step, in both
+  // directions; seeds alternate sides outward from the centre.
+  const BBox& b = shape_.bbox;
+  const Vec2 centre{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
+  const FieldSample s0 = sampler_.sample(centre);
+  if (!s0.valid || !s0.dir_valid) return;
+  line_seeds_[line_seed_count_++] = centre;
+  Vec2 pos[2] = {centre, centre};
+  Vec2 normal[2] = {perp(s0.dir), perp(s0.dir) * -1.0};
+  double spacing[2] = {s0.spacing, s0.spacing};
+  bool alive[2] = {true, true};
+  while ((alive[0] || alive[1]) && line_seed_count_ + 1 < plan_.line_seed_capacity) {
+    for (int side = 0; side < 2; ++side) {
+      if (!alive[side]) continue;
+      const Vec2 q = pos[side] + normal[side] * spacing[side];
+      if (!b.contains(q)) {
+        alive[side] = false;
+        continue;
+      }
+      const FieldSample s = sampler_.sample(q);
+      if (s.valid) spacing[side] = s.spacing;
+      if (s.valid && s.dir_valid) {
+        Vec2 n = perp(s.dir);
+        if (dot(n, normal[side]) < 0) n = n * -1.0;
+        normal[side] = n;
+      }
+      pos[side] = q;
+      line_seeds_[line_seed_count_++] = q;
+    }
+  }
+}
+
+bool Engine::next_seed(Vec2& p, const Known*& data) {
+  data = nullptr;
+  if (options_.seeding == Seeding::neighbour) {
+    if (neighbour_head_ < neighbour_tail_) {
+      const Candidate c = neighbours_[neighbour_head_++];
+      p = {c.x, c.y};
+      return true;
+    }
+    if (!centre_tried_) {
+      centre_tried_ = true;
+      const BBox& b = shape_.bbox;
+      p = {0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
+      return true;
+    }
+  }
+  if (line_seed_head_ < line_seed_count_) {
+    p = line_seeds_[line_seed_head_++];
+    return true;
+  }
+  if (grid_seeds_.next(p)) return true;
+  if (secondary_head_ < secondary_tail_) {
+    const SecondarySeed& s = secondary_[secondary_head_++];
+    p = s.p;
+    data = &s.data;
+    return true;
+  }
+  return false;
+}
+
+EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
+  const std::size_t seed = plan_.line_capacity;
+  const SegmentGrid* walls = barriers();
+  auto push = [&](std::size_t i) {
+    const Vec2 p{points_[i].x, points_[i].y};
+    const Vec2 n = perp(dirs_[i]);
+    for (int side = -1; side <= 1; side += 2) {
+      // At exactly the spacing *at the candidate* along the normal, so the candidate passes
+      // its own d_sep test (a fixed point; two rounds suffice for smooth spacing fields).
+      double d = spacing_[i];
+      if (!plan_.constant_spacing)
+        for (int round = 0; round < 2; ++round) {
+          const FieldSample s = sampler_.sample(p + n * (side * d));
+          if (s.valid) d = s.spacing;
+        }
+      const Vec2 c = p + n * (side * d);
+      if (!shape_.bbox.contains(c) || !mask_.inside(c)) continue;
+      if (walls != nullptr && walls->blocked(p, c)) continue;
+      if (neighbour_tail_ >= plan_.neighbour_capacity) return false;
+      neighbours_[neighbour_tail_++] = {static_cast<float>(c.x), static_cast<float>(c.y)};
+    }
+    return true;
+  };
+  // Outward from the seed, alternating ends, so the middle of the parent is used first.
+  const std::size_t reach = std::max(seed - lo, hi - seed);
+  for (std::size_t k = 0; k <= reach; ++k) {
+    if (seed + k <= hi && !push(seed + k)) return EngineStatus::too_many_seeds;
+    if (k > 0 && seed - k >= lo && !push(seed - k)) return EngineStatus::too_many_seeds;
+  }
+  return EngineStatus::ok;
+}
+
+}  // namespace burin::engine

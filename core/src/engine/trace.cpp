@@ -1,0 +1,170 @@
+// Growing one streamline (paper Section 6): midpoint integration, taper to zero and stop at
+// d_test, stop 5% short of a barrier, at the bbox and when leaving the mask; keep the last
+// known data through indeterminate space; discard streamlines of fewer than 5 points.
+#include <algorithm>
+#include <cmath>
+
+#include "engine_internal.hpp"
+
+namespace burin::engine {
+
+namespace {
+Vec2 perp(Vec2 v) {
+  return {-v.y, v.x};
+}
+Vec2 aligned(Vec2 v, Vec2 ref) {
+  return dot(v, ref) < 0 ? v * -1.0 : v;
+}
+
+// Largest t in [0, 1] with p + t (q - p) inside the box (p is inside).
+double exit_param(Vec2 p, Vec2 q, const BBox& b) {
+  double t = 1;
+  const Vec2 d = q - p;
+  if (q.x < b.x0) t = std::min(t, (b.x0 - p.x) / d.x);
+  if (q.x > b.x1) t = std::min(t, (b.x1 - p.x) / d.x);
+  if (q.y < b.y0) t = std::min(t, (b.y0 - p.y) / d.y);
+  if (q.y > b.y1) t = std::min(t, (b.y1 - p.y) / d.y);
+  return std::max(t, 0.0);
+}
+
+constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // bounds the secondary queue
+constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length test
+}  // namespace
+
+int Engine::self_gap(double spacing) const {
+  // A streamline ignores its own points closer than ~3 spacings along it, so it can still
+  // notice itself when it comes back around (loops in vortex fields).
+  return static_cast<int>(std::ceil(3 * spacing / plan_.step)) + 2;
+}
+
+EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
+  ++stats_.seeds_tried;
+  if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
+  Known k;
+  if (data != nullptr) {
+    k = *data;
+  } else {
+    const FieldSample s = sampler_.sample(p);
+    if (!s.valid || !s.dir_valid) return EngineStatus::ok;  // indeterminate: discarded (6.5)
+    k = {s.width, s.spacing, s.dir};
+  }
+  // ATLEASTTHISFARAWAY(p, (1 - eps) d_sep) (6.2.2).
+  if (!occupancy_.at_least(p, (1 - kEpsilon) * k.spacing, barriers())) return EngineStatus::ok;
+
+  const std::int32_t line = next_line_++;
+  const std::size_t occupancy_mark = occupancy_.size();
+  const std::size_t secondary_mark = secondary_tail_;
+  const std::size_t seed = plan_.line_capacity;
+  points_[seed] = {p.x, p.y, k.width};
+  spacing_[seed] = k.spacing;
+  dirs_[seed] = k.dir;
+  if (!occupancy_.insert(p, line, 0)) return EngineStatus::too_many_points;
+  std::size_t forward = 0, backward = 0;
+  EngineStatus st = trace(+1, k, line, forward);
+  if (st == EngineStatus::ok) st = trace(-1, k, line, backward);
+  if (st != EngineStatus::ok) return st;
+
+  if (forward + backward + 1 < kMinPoints) {
+    occupancy_.roll_back_to(occupancy_mark);
+    for (std::size_t i = secondary_mark; i < secondary_tail_; ++i)
+      --secondary_per_cell_[field_cell(secondary_[i].p)];
+    secondary_tail_ = secondary_mark;
+    return EngineStatus::ok;
+  }
+  ++stats_.streamlines;
+  const std::size_t lo = seed - backward, hi = seed + forward;
+  st = emit(lo, hi);
+  if (st == EngineStatus::ok && options_.seeding == Seeding::neighbour)
+    st = push_neighbour_candidates(lo, hi);
+  return st;
+}
+
+EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::size_t& added) {
+  const double h = plan_.step;
+  const BBox& box = shape_.bbox;
+  const SegmentGrid* walls = barriers();
+  const std::size_t origin = plan_.line_capacity;
+  Vec2 p{points_[origin].x, points_[origin].y};
+  Known k = seed;
+  Vec2 dir = seed.dir * static_cast<double>(sign);
+  k.dir = dir;
+  double d_prev = k.spacing;  // the seed passed its d_sep test
+  int inside = 1;             // seeds start inside the mask
+  for (;;) {
+    if (added >= plan_.line_capacity) return EngineStatus::streamline_too_long;
+    // Midpoint rule: direction at p + h/2 v(p), sign kept consistent with the last step.
+    const FieldSample mid = sampler_.sample(p + dir * (0.5 * h));
+    const Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
+    Vec2 q = p + dmid * h;
+    bool last = false;
+    if (!box.contains(q)) {
+      q = p + (q - p) * exit_param(p, q, box);
+      q = {std::clamp(q.x, box.x0, box.x1), std::clamp(q.y, box.y0, box.y1)};  // rounding
+      last = true;
+    }
+    if (walls != nullptr) {
+      const double t = walls->first_hit(p, q);
+      if (t >= 0) {  // stop 5% short of the barrier, so the last point is on our side
+        q = p + (q - p) * (0.95 * t);
+        last = true;
+      }
+    }
+    if (distance(p, q) < 1e-9 * h) return EngineStatus::ok;
+
+    const FieldSample s = sampler_.sample(q);
+    if (s.valid) {
+      k.width = s.width;
+      k.spacing = s.spacing;
+    }
+    k.dir = s.valid && s.dir_valid ? aligned(s.dir, dmid) : dmid;
+    const double dsep = k.spacing, dtest = 0.5 * dsep;
+    const std::int32_t index = static_cast<std::int32_t>(sign * static_cast<int>(added + 1));
+    const double d = occupancy_.distance(q, 0, dsep, line, index, self_gap(dsep), walls);
+    double factor = std::clamp((d - dtest) / (dsep - dtest), 0.0, 1.0);
+    if (d <= dtest) {
+      // The tip: where the distance falls to d_test along p->q (linear estimate).
+      const double t = d_prev > d ? std::clamp((d_prev - dtest) / (d_prev - d), 0.0, 1.0) : 0.0;
+      q = p + (q - p) * t;
+      factor = 0;
+      last = true;
+      if (distance(p, q) < 1e-9 * h) {
+        points_[sign > 0 ? origin + added : origin - added].width = 0;  // taper what we have
+        return EngineStatus::ok;
+      }
+    }
+    if (mask_.has_mask()) {
+      inside = mask_.walk(p, q, inside, [](double, bool) {});
+      if (inside == -2) return EngineStatus::mask_too_complex;
+      if (inside == 0) last = true;  // left the mask: the clip cuts this step
+    }
+    const std::size_t slot = sign > 0 ? origin + (added + 1) : origin - (added + 1);
+    points_[slot] = {q.x, q.y, k.width * factor};
+    spacing_[slot] = dsep;
+    dirs_[slot] = k.dir;
+    if (!occupancy_.insert(q, line, index)) return EngineStatus::too_many_points;
+    ++added;
+    if (walls != nullptr) add_secondary_candidates(q, k);
+    if (last) return EngineStatus::ok;
+    p = q;
+    dir = k.dir;
+    d_prev = d;
+  }
+}
+
+void Engine::add_secondary_candidates(Vec2 q, const Known& k) {
+  // 6.5: d_sep to the left and right; a candidate in a dead cell that the barriers do not hide
+  // from q becomes a tentative secondary seed carrying this streamline's data.
+  const Vec2 n = perp(k.dir);
+  for (int side = -1; side <= 1; side += 2) {
+    const Vec2 c = q + n * (side * k.spacing);
+    if (!shape_.bbox.contains(c) || !sampler_.dead_at(c)) continue;
+    const std::size_t cell = field_cell(c);
+    if (secondary_per_cell_[cell] >= kSecondaryPerDeadCell) continue;
+    if (secondary_tail_ >= plan_.secondary_capacity) continue;  // cannot happen: 4 per cell
+    if (barrier_grid_.blocked(q, c)) continue;
+    ++secondary_per_cell_[cell];
+    secondary_[secondary_tail_++] = {c, k};
+  }
+}
+
+}  // namespace burin::engine

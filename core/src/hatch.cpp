@@ -1,0 +1,64 @@
+// hatch_scene(): the host side of the engine. One arena per shape, sized by
+// engine_bytes_needed() and allocated once; marks are copied out of the sink into owned Marks.
+#include "burin/core/hatch.hpp"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "burin/core/engine.hpp"
+
+namespace burin {
+
+namespace {
+constexpr std::size_t kArenaLimit = std::size_t(2) << 30;  // 2 GiB per shape
+
+void collect(void* context, const MarkView& view) {
+  auto& marks = *static_cast<std::vector<Mark>*>(context);
+  Mark m;
+  m.shape = view.shape;
+  m.shape_index = view.shape_index;
+  m.pen = view.pen;
+  m.points.assign(view.points, view.points + view.count);
+  marks.push_back(std::move(m));
+}
+
+std::string shape_label(const HatchingShape& shape, std::size_t index) {
+  return "shape " + std::to_string(index) + (shape.name.empty() ? "" : " (\"" + shape.name + "\")");
+}
+}  // namespace
+
+std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, HatchStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Mark> marks;
+  HatchStats total;
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const HatchingShape& shape = scene.shapes[i];
+    EngineOptions eo;
+    eo.seeding = options.seeding;
+    eo.step = options.step;
+    eo.shape_index = static_cast<int>(i);
+    const std::size_t bytes = engine_bytes_needed(shape, eo);
+    if (bytes == 0)
+      throw std::runtime_error(shape_label(shape, i) + ": " +
+                               describe(EngineStatus::invalid_shape));
+    if (bytes > kArenaLimit)
+      throw std::runtime_error(shape_label(shape, i) + ": the engine would need " +
+                               std::to_string(bytes >> 20) +
+                               " MiB, over the 2048 MiB limit; use a larger step or spacing");
+    const std::unique_ptr<std::byte[]> arena(new std::byte[bytes]);
+    MarkSink sink{&collect, &marks};
+    const EngineRun run = run_engine(shape, eo, arena.get(), bytes, sink);
+    if (run.status != EngineStatus::ok)
+      throw std::runtime_error(shape_label(shape, i) + ": " + describe(run.status));
+    total.marks += run.marks;
+    total.points += run.points;
+    total.arena_bytes = std::max(total.arena_bytes, bytes);
+  }
+  total.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (stats != nullptr) *stats = total;
+  return marks;
+}
+
+}  // namespace burin

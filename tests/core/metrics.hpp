@@ -1,0 +1,47 @@
+// Quality metrics of hatching (issue 2, section 6), measured on marks independently of the
+// engine's own data structures: spacing ratio, cavities, barrier crossings, points outside the
+// mask, tangent agreement with the field.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "burin/core/mark.hpp"
+#include "burin/core/scene.hpp"
+
+namespace burin::test {
+
+struct SpacingStats {
+  double mean = 0, cv = 0, p5 = 0, p95 = 0;  // of (distance to nearest other mark) / d_sep
+  std::size_t samples = 0;
+};
+
+// Plain bilinear field samples (no barrier rules: metrics keep away from barriers).
+double field_spacing(const HatchingShape& s, Vec2 p);
+Vec2 field_direction(const HatchingShape& s, Vec2 p);  // unit, sign arbitrary
+
+bool inside_mask(const HatchingShape& s, Vec2 p);  // even-odd over all mask curves
+double distance_to_mask_edges(const HatchingShape& s, Vec2 p);
+double distance_to_barriers(const HatchingShape& s, Vec2 p);  // 1e300 without barriers
+
+// Spine points farther than d_sep from mask edges and barriers: nearest *other* mark / d_sep.
+SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks);
+// Fraction of interior sample points (a grid of d_sep/4) farther than 0.75 d_sep from every mark.
+double cavity_fraction(const HatchingShape& s, const std::vector<Mark>& marks);
+// Mark segments that cross a barrier segment.
+std::size_t barrier_crossings(const HatchingShape& s, const std::vector<Mark>& marks);
+// Mark points outside the mask by more than `tolerance` mm.
+std::size_t points_outside_mask(const HatchingShape& s, const std::vector<Mark>& marks,
+                                double tolerance = 0.05);
+// Fraction of mark segments farther than `margin` from barriers (and one d_sep from the mask
+// edge) whose direction is within `degrees` of the field direction at their midpoint.
+double tangent_agreement(const HatchingShape& s, const std::vector<Mark>& marks, double degrees,
+                         double margin);
+// Same, against a caller's direction function per point (leak test: one field per side).
+template <class Dir, class Keep>
+double tangent_agreement_with(const std::vector<Mark>& marks, double degrees, Dir dir, Keep keep);
+
+std::size_t total_points(const std::vector<Mark>& marks);
+
+}  // namespace burin::test
+
+#include "metrics_inl.hpp"

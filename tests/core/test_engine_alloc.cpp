@@ -1,0 +1,168 @@
+// Proof that the engine allocates nothing while it runs: every global operator new and (outside
+// sanitizer builds) every malloc-family call is counted while a flag is up, across a full
+// generation of a scene with barriers, a nested mask and varying fields, in every seeding mode.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "shape_builder.hpp"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void note() {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+}
+}  // namespace
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void* malloc(std::size_t n) {
+  note();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t m) {
+  note();
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, std::size_t n) {
+  note();
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t a, std::size_t n) {
+  note();
+  return __libc_memalign(a, n);
+}
+void* aligned_alloc(std::size_t a, std::size_t n) {
+  note();
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** out, std::size_t a, std::size_t n) {
+  note();
+  *out = __libc_memalign(a, n);
+  return *out != nullptr ? 0 : 12;  // ENOMEM
+}
+}
+#endif
+
+// The replacements pair malloc with free on purpose; GCC cannot see that through them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  note();
+  if (void* p = std::malloc(n != 0 ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  return operator new(n);
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  note();
+  return std::malloc(n != 0 ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  return operator new(n, std::nothrow);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+  note();
+  const std::size_t al = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return operator new(n, a);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+#pragma GCC diagnostic pop
+
+namespace burin::test {
+namespace {
+
+struct Tally {
+  std::size_t marks = 0, points = 0;
+};
+void tally(void* context, const MarkView& view) {
+  auto* t = static_cast<Tally*>(context);
+  ++t->marks;
+  t->points += view.count;
+}
+
+HatchingShape scene_with_barriers() {
+  HatchingShape s = square_shape(80, 40, 1.5, 0.3, 20);
+  s.mask.push_back(circle({40, 40}, 8));  // a hole: nested curves, even-odd
+  s.barriers = {
+      {{5, 30}, {40, 25}, {75, 35}}, {{20, 50}, {20, 75}}, {{50, 60}, {52, 62}, {70, 78}}};
+  set_directions(s, [](Vec2 c) { return c.y < 30 ? tensor_deg(0) : tensor_deg(70 + c.x * 0.3); });
+  set_spacing(s, [](Vec2 c) { return 1.2 + c.y / 80; });
+  set_width(s, [](Vec2 c) { return 0.2 + c.x / 200; });
+  return s;
+}
+
+TEST(EngineAlloc, CountingCatchesAnAllocation) {
+  g_allocations = 0;
+  g_counting = true;
+  auto* volatile p = new int(3);
+  void* volatile q = std::malloc(16);
+  g_counting = false;
+  delete p;
+  std::free(q);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  EXPECT_GE(g_allocations.load(), 2);
+#else
+  EXPECT_GE(g_allocations.load(), 1);
+#endif
+}
+
+TEST(EngineAlloc, FullGenerationWithBarriersAllocatesNothing) {
+  const HatchingShape s = scene_with_barriers();
+  for (Seeding seeding : {Seeding::neighbour, Seeding::grid, Seeding::line}) {
+    EngineOptions o;
+    o.seeding = seeding;
+    const std::size_t bytes = engine_bytes_needed(s, o);
+    ASSERT_GT(bytes, 0u);
+    std::unique_ptr<std::byte[]> arena(new std::byte[bytes]);
+    Tally t;
+    const MarkSink sink{&tally, &t};
+    g_allocations = 0;
+    g_counting = true;
+    const EngineRun run = run_engine(s, o, arena.get(), bytes, sink);
+    g_counting = false;
+    EXPECT_EQ(run.status, EngineStatus::ok) << describe(run.status);
+    EXPECT_EQ(g_allocations.load(), 0) << "seeding " << int(seeding);
+    EXPECT_GT(t.marks, 50u);
+    EXPECT_EQ(t.points, run.points);
+    EXPECT_LE(run.arena_used, bytes);
+  }
+}
+
+}  // namespace
+}  // namespace burin::test
