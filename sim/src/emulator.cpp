@@ -25,7 +25,9 @@ namespace burin::sim {
 
 namespace {
 constexpr int kPollMs = 1;                   // device thread tick
-constexpr std::size_t kUnpacedChunk = 4096;  // bytes per read without --baud
+constexpr std::size_t kUnpacedChunk = 4096;  // bytes per tick without --baud
+constexpr std::size_t kReadPiece = 64;       // bytes per read() call
+constexpr double kHangupDelay = 0.1;         // s between the last answer and a dropped link
 constexpr double kBurstSeconds = 0.002;      // line credit may bank this much time, no more
 }  // namespace
 
@@ -43,6 +45,7 @@ struct Emulator::Impl {
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   std::string outgoing;                            // answers not yet on the wire
   double in_credit = 0, out_credit = 0, last = 0;  // bytes of line time available
+  double drop_at = -1;  // s: when a dropped link closes (the last answer gets through first)
 
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -75,17 +78,16 @@ void Emulator::Impl::tick() {
     in_credit = std::min(in_credit + dt * bytes_per_s, cap);
     out_credit = std::min(out_credit + dt * bytes_per_s, cap);
   }
-  if (master >= 0 && !host_stopped()) {
-    std::size_t want = options.baud > 0 ? static_cast<std::size_t>(in_credit) : kUnpacedChunk;
-    char buf[kUnpacedChunk];
-    want = std::min(want, sizeof buf);
-    if (want > 0) {
-      const ssize_t n = ::read(master, buf, want);
-      if (n > 0) {
-        device->receive(std::string_view(buf, static_cast<std::size_t>(n)), now);
-        in_credit -= static_cast<double>(n);
-      }
-    }
+  // Unpaced, bytes still come in small pieces, so a host that honours XOFF is stopped within
+  // one piece of it, as a real UART's host would be within a character or two.
+  std::size_t want = options.baud > 0 ? static_cast<std::size_t>(in_credit) : kUnpacedChunk;
+  while (master >= 0 && want > 0 && !host_stopped()) {
+    char buf[kReadPiece];
+    const ssize_t n = ::read(master, buf, std::min(want, sizeof buf));
+    if (n <= 0) break;
+    device->receive(std::string_view(buf, static_cast<std::size_t>(n)), now);
+    in_credit -= static_cast<double>(n);
+    want -= static_cast<std::size_t>(n);
   }
   device->advance(now);
   outgoing += device->take_output(now);
@@ -100,7 +102,8 @@ void Emulator::Impl::tick() {
       }
     }
   }
-  if (device->link_closed() && outgoing.empty() && master >= 0) {
+  if (device->link_closed() && outgoing.empty() && drop_at < 0) drop_at = now + kHangupDelay;
+  if (drop_at >= 0 && now >= drop_at && master >= 0) {
     // The cable is pulled: the host's next read or write on the slave fails (EIO / hang-up).
     ::close(master);
     master = -1;
@@ -158,15 +161,24 @@ const std::string& Emulator::device_path() const {
 }
 
 bool Emulator::wait_idle(std::chrono::milliseconds timeout) const {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // The pty moves bytes asynchronously: idle must hold for a moment before it counts.
+  constexpr auto kSettle = std::chrono::milliseconds(20);
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
+  auto idle_since = std::chrono::steady_clock::time_point::max();
   for (;;) {
+    const auto now = std::chrono::steady_clock::now();
+    bool idle = false;
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
       int unread = 0;
       if (impl_->master >= 0) ::ioctl(impl_->master, FIONREAD, &unread);
-      if (impl_->device->idle() && impl_->outgoing.empty() && unread == 0) return true;
+      idle = impl_->device->idle() && impl_->outgoing.empty() && unread == 0;
     }
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (!idle) idle_since = std::chrono::steady_clock::time_point::max();
+    if (idle && idle_since == std::chrono::steady_clock::time_point::max()) idle_since = now;
+    if (idle && (timeout.count() == 0 || now - idle_since >= kSettle)) return true;
+    if (now >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }

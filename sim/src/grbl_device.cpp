@@ -45,6 +45,7 @@ void GrblDevice::receive(std::string_view bytes, double now) {
       realtime(c, now);
       continue;
     }
+    if (stats_.link_dropped) continue;
     if (static_cast<int>(rx_.size()) >= rx_capacity_) {
       ++stats_.bytes_lost;  // the ISR finds the ring full: the byte is gone
       continue;
@@ -215,7 +216,10 @@ void GrblDevice::finish_line(double now) {
 
 void GrblDevice::answer(const std::string& text, double now) {
   send(current_line_ == faults_.garble_at ? garble(text + "\r\n") : text + "\r\n", now);
-  if (current_line_ == faults_.drop_after) stats_.link_dropped = true;
+  if (current_line_ == faults_.drop_after) {
+    stats_.link_dropped = true;  // the cable is out: nothing after this line arrives
+    rx_.clear();
+  }
 }
 
 void GrblDevice::execute_line(const std::string& line, double now) {

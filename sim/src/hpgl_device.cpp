@@ -65,7 +65,7 @@ void HpglDevice::receive(std::string_view bytes, double now) {
       }
       continue;
     }
-    if (c == kXon || c == kXoff) continue;  // the host's own flow control bytes
+    if (c == kXon || c == kXoff || stats_.link_dropped) continue;  // host flow control bytes
     if (static_cast<int>(buffer_.size()) >= capacity_) {
       ++stats_.bytes_lost;
       io_error_ = static_cast<int>(HpglIoError::buffer_overflow);
@@ -151,7 +151,10 @@ void HpglDevice::on_done(const Block& b) {
 void HpglDevice::end_line() {
   stats_.lines_received = line_;
   if (line_ == faults_.garble_at) garble_next_ = true;
-  if (line_ == faults_.drop_after) stats_.link_dropped = true;
+  if (line_ == faults_.drop_after) {
+    stats_.link_dropped = true;  // the cable is out: nothing after this line arrives
+    buffer_.clear();
+  }
   if (line_ == faults_.reset_at) {  // power glitch: buffer and motion lost, state as after IN
     buffer_.clear();
     motion_.clear([this](const Block& b) { on_done(b); });

@@ -41,10 +41,10 @@ class PtyHost {
   // Reads whatever arrives within `ms` (returns early once `until` appears, if given).
   std::string read_for(int ms, const std::string& until = "") {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    while (std::chrono::steady_clock::now() < deadline) {
+    for (bool first = true; first || std::chrono::steady_clock::now() < deadline; first = false) {
       if (!until.empty() && buffer_.find(until) != std::string::npos) break;
       pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, 5) <= 0) continue;
+      if (::poll(&p, 1, ms > 0 ? 5 : 0) <= 0) continue;
       if (p.revents & (POLLHUP | POLLERR)) {
         hung_up_ = true;
         break;
