@@ -76,7 +76,10 @@ ScalarGrid scalar_field(const json& v, const At& at, int cols, int rows, double 
   ScalarGrid g(gc, gr, 0.0);
   const json& values = v["values"];
   for (std::size_t i = 0; i < values.size(); ++i)
-    g.values[i] = checked(values[i], at / "values" / i);
+    g.values[i] = values[i].is_number() && std::isfinite(values[i].get<double>()) &&
+                          values[i].get<double>() >= min_value
+                      ? values[i].get<double>()
+                      : checked(values[i], at / "values" / i);  // names the bad value
   return resample(g, cols, rows);
 }
 

@@ -129,12 +129,21 @@ void check_node(const std::vector<Segment>& segments, const std::vector<Polyline
   const double mx = (b.x0 + b.x1) / 2, my = (b.y0 + b.y1) / 2;
   const BBox quads[4] = {
       {b.x0, b.y0, mx, my}, {mx, b.y0, b.x1, my}, {b.x0, my, mx, b.y1}, {mx, my, b.x1, b.y1}};
-  for (const BBox& quad : quads) {
-    std::vector<std::uint32_t> inside;
-    for (std::uint32_t id : ids)
-      if (touches_box(segments[id], quad)) inside.push_back(id);
-    check_node(segments, mask, quad, inside, depth + 1, at, budget);
+  std::vector<std::uint32_t> inside[4];
+  for (std::uint32_t id : ids) {
+    const Segment& s = segments[id];
+    // Most segments lie within one quadrant: decide by their bbox; clip only the straddlers.
+    const bool left = std::max(s.a.x, s.b.x)<mx, right = std::min(s.a.x, s.b.x)> mx;
+    const bool top = std::max(s.a.y, s.b.y)<my, bottom = std::min(s.a.y, s.b.y)> my;
+    if ((left || right) && (top || bottom)) {
+      inside[(right ? 1 : 0) + (bottom ? 2 : 0)].push_back(id);
+      continue;
+    }
+    for (int q = 0; q < 4; ++q)
+      if (touches_box(s, quads[q])) inside[q].push_back(id);
   }
+  for (int q = 0; q < 4; ++q)
+    check_node(segments, mask, quads[q], inside[q], depth + 1, at, budget);
 }
 
 }  // namespace

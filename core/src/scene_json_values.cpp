@@ -105,7 +105,18 @@ Polyline polyline(const json& v, const At& at, std::size_t min_points) {
             std::to_string(v.size()));
   Polyline out;
   out.reserve(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(point(v[i], at / i));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    // Fast path without building a JSON pointer; the slow path only to name a bad point.
+    const json& p = v[i];
+    if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number()) {
+      const Vec2 q{p[0].get<double>(), p[1].get<double>()};
+      if (std::isfinite(q.x) && std::isfinite(q.y)) {
+        out.push_back(q);
+        continue;
+      }
+    }
+    out.push_back(point(p, at / i));
+  }
   return out;
 }
 
