@@ -146,7 +146,8 @@ json shape_json(const pugi::xml_node& layer, const Affine& m, std::size_t index,
   const std::string where = "layer \"" + params.name + "\" (" + svg::describe(layer) + ")";
   origins.push_back({"/shapes/" + std::to_string(index), where});
   Collected c;
-  ShapeWalker(tol, c).walk(layer, m, role_of(layer));
+  ShapeWalker(tol, c).walk(layer, m,
+                           Role::none);  // the layer is the shape; a label "masked torso" is a name
   json shape = json::object();
   shape["name"] = params.name;
   shape.update(params.keys);

@@ -21,6 +21,21 @@ TEST(SvgErrors, UnmarkedGeometryNamesItsId) {
                  "drawing.svg: element \"path42\": not marked as mask");
 }
 
+TEST(SvgErrors, ALayerNameIsNeverARole) {
+  const std::string svg =
+      R"(<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="10mm" height="10mm" viewBox="0 0 10 10">)";
+  expect_message(
+      svg +
+          R"(<g id="layer1" inkscape:label="masked torso"><path id="path1" d="M0 0 H 5 V 5 Z"/></g></svg>)",
+      "drawing.svg: element \"path1\": not marked as mask");
+  const nlohmann::json j = svg_to_scene_json(
+      svg +
+          R"(<g id="layer1" inkscape:label="mask study"><g inkscape:label="masks"><path d="M0 0 H 5 V 5 Z"/></g></g></svg>)",
+      "d.svg");
+  EXPECT_EQ(j["shapes"][0]["name"], "mask study");
+  EXPECT_EQ(j["shapes"][0]["mask"].size(), 1u);  // the role came from the inner group
+}
+
 TEST(SvgErrors, ElementsWithoutIdAreNamedByPosition) {
   expect_message(drawing(R"(<path d="M 0 0 L 5 5"/>)"),
                  "drawing.svg: element /svg[1]/g[1]/path[1]: not marked");
