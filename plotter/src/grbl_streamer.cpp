@@ -154,6 +154,7 @@ class GrblSession {
         if (queue_[next].job_index >= 0) report_.bytes_sent += len;
         ++next;
       }
+      if (!batch.empty() && first_byte_ == Clock::time_point{}) first_byte_ = Clock::now();
       if (!batch.empty() && !send(batch)) return;
       if (next == queue_.size() && inflight_.empty()) break;
       if (!service(kReadSliceMs)) return;
@@ -189,7 +190,10 @@ class GrblSession {
     inflight_bytes_ -= o.text.size() + 1;
     inflight_.pop_front();
     std::size_t acked = report_.lines_acked, certain = report_.lines_certain;
-    if (o.job_index >= 0) acked = static_cast<std::size_t>(o.job_index) + 1;
+    if (o.job_index >= 0) {
+      acked = static_cast<std::size_t>(o.job_index) + 1;
+      report_.stream_seconds = std::chrono::duration<double>(Clock::now() - first_byte_).count();
+    }
     if (o.sync) {
       certain = acked;
     } else {
@@ -381,6 +385,7 @@ class GrblSession {
   std::deque<std::size_t> inflight_;  // indices into queue_, oldest first
   std::size_t inflight_bytes_ = 0;
   Clock::time_point last_poll_;
+  Clock::time_point first_byte_{};
 };
 
 }  // namespace

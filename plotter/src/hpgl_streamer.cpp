@@ -72,14 +72,17 @@ class HpglSession {
   // Device control instruction with a numeric reply ("<n>\r"). false on failure (report set).
   bool query(const char* instruction, long* value) {
     const std::size_t written_before = written_;
-    const PortStatus w = port_.write(instruction, opt_.reply_timeout_ms);
+    // Behind an XOFF the query waits in the line until the plotter has room again.
+    const int timeout =
+        opt_.flow == HpglFlow::esc_b_polling ? opt_.reply_timeout_ms : opt_.xoff_reply_timeout_ms;
+    const PortStatus w = port_.write(instruction, timeout);
     if (w != PortStatus::ok) return port_failed(w);
     std::string line;
-    const PortStatus r = reader_.next_line(opt_.reply_timeout_ms, &line);
+    const PortStatus r = reader_.next_line(timeout, &line);
     if (r == PortStatus::timeout)
-      return stop(StreamStatus::no_response,
-                  std::string("no answer to ESC") + (instruction + 1) + " within " +
-                      std::to_string(opt_.reply_timeout_ms) + " ms: the link is dead");
+      return stop(StreamStatus::no_response, std::string("no answer to ESC") + (instruction + 1) +
+                                                 " within " + std::to_string(timeout) +
+                                                 " ms: the link is dead");
     if (r != PortStatus::ok) return port_failed(r);
     char* end = nullptr;
     *value = std::strtol(line.c_str(), &end, 10);
@@ -175,8 +178,15 @@ class HpglSession {
 
   bool send(std::size_t index) {
     const Outgoing& o = queue_[index];
-    if (opt_.flow == HpglFlow::esc_b_polling) {
-      const long need = static_cast<long>(o.bytes.size()) + opt_.margin_bytes;
+    // Polling keeps a margin free. With port flow control the device stops us itself, but
+    // bytes in flight are still capped at its buffer size: a pty (or a UART's 4 KB kernel
+    // buffer) queues whatever we write ahead of our ESC.B, and its answer would come late.
+    if (opt_.flow == HpglFlow::esc_b_polling || accounting_) {
+      // Port flow control: up to one buffer more than fits, so the plotter's XOFF does the
+      // fine control and the queue ahead of a query stays one buffer long.
+      const long margin =
+          opt_.flow == HpglFlow::esc_b_polling ? opt_.margin_bytes : -total_space_;
+      const long need = static_cast<long>(o.bytes.size()) + margin;
       while (last_free_ - static_cast<long>(written_ - last_query_written_) < need) {
         long free_bytes = 0;
         if (!query_space(&free_bytes)) return false;
@@ -264,9 +274,15 @@ struct ErrorText {
   int code;
   const char* text;
 };
-// HP 7475A Interfacing and Programming Manual, ESC.E (output extended error).
+// HP 7475A Interfacing and Programming Manual: ESC.E (output extended error) reports the
+// I/O errors 10-16; plotters that fold the HP-GL error (OE, 1-6) into it use the low numbers.
 constexpr ErrorText kIoErrors[] = {
-    {0, "no I/O error"},
+    {0, "no error"},
+    {1, "HP-GL instruction not recognised"},
+    {2, "wrong number of parameters"},
+    {3, "parameter out of range"},
+    {5, "unknown character set"},
+    {6, "position overflow"},
     {10, "output instruction received while another output instruction is executing"},
     {11,
      "invalid byte received after first two characters, ESC., in a device control "

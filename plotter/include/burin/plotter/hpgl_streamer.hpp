@@ -1,7 +1,9 @@
 // HPGL streaming to pen plotters (HP 7475A style, see docs/streaming.md):
 //   flow through the port (XON/XOFF or RTS/CTS: the driver stops our output when the device
 //   says so), or ESC.B polling: ask for the free buffer space and send only what fits;
-//   ESC.B is also used, in every mode, to learn how far the device has consumed the job;
+//   ESC.B is also used, in every mode, to learn how far the device has consumed the job, and
+//   to keep no more than the device's buffer size in flight (so answers are never stuck
+//   behind kilobytes queued in a pty or the kernel's UART buffer);
 //   ESC.E (extended error) is checked once the setup lines are consumed, and at the end.
 #pragma once
 #include <string>
@@ -17,6 +19,7 @@ enum class HpglFlow { port_flow_control, esc_b_polling };
 struct HpglOptions {
   HpglFlow flow = HpglFlow::esc_b_polling;
   int reply_timeout_ms = 3000;         // ESC.B / ESC.E must be answered within this: else dead link
+  int xoff_reply_timeout_ms = 30000;   // the same with port flow control (an XOFF delays it)
   int query_period_ms = 250;           // progress queries (ESC.B) in port flow control mode
   int margin_bytes = 16;               // keep this much of the device buffer free (ESC.B polling)
   int completion_timeout_ms = 600000;  // the buffer must drain within this at the end

@@ -43,7 +43,8 @@ struct StreamReport {
   int device_code = 0;             // N of error:N / ALARM:N, HPGL error number
   std::size_t errors_skipped = 0;  // error:N replies passed over with --on-error continue
   std::size_t bytes_sent = 0;      // job bytes written (incl. newlines)
-  double seconds = 0;              // wall time of the stream
+  double seconds = 0;              // wall time of the whole session (connect to the end)
+  double stream_seconds = 0;       // from the first job byte written to the last job line acked
   std::size_t rx_buffer = 0;       // bytes, as read from $I or the profile
 };
 

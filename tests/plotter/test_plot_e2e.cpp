@@ -1,0 +1,346 @@
+// End to end over a virtual serial port: the burin executable (`burin plot --port`) streams to
+// the simulator (burin::sim::Emulator on a pty, in this process), with the simulator's fault
+// injections. Drawings are compared as rasters (IoU) and, for resume, move by move from the
+// simulator's executed-move log.
+#include <cairo/cairo.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "burin/gcode/profile.hpp"
+#include "burin/sim/emulator.hpp"
+#include "burin/sim/move_log.hpp"
+#include "burin/sim/raster.hpp"
+#include "run_burin.hpp"
+
+namespace {
+
+using burin::test::run_burin;
+using burin::test::RunResult;
+using burin::test::TempDir;
+
+const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
+const std::string kGrbl =
+    std::string(BURIN_SOURCE_DIR) + "/configs/machines/generic-grbl-servo.toml";
+const std::string kHpgl = std::string(BURIN_SOURCE_DIR) + "/configs/machines/hp7475a.toml";
+constexpr int kTimeout = 60;  // s, per burin run
+
+std::unique_ptr<burin::sim::Emulator> start_sim(const burin::MachineProfile& m,
+                                                const std::string& log,
+                                                burin::sim::Faults faults = {}, double speed = 0) {
+  burin::sim::EmulatorOptions o;
+  o.speed = speed;
+  o.faults = faults;
+  o.log_path = log;
+  return burin::sim::Emulator::start(m, o);
+}
+
+RunResult plot(burin::sim::Emulator& emu, const std::string& machine, const TempDir& d,
+               std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {
+      "plot", kScene, "--machine", machine, "--port", emu.device_path(), "-o", d.file("job.out"),
+      "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  RunResult r = run_burin(args, kTimeout);
+  EXPECT_FALSE(r.timed_out);
+  emu.wait_idle(std::chrono::seconds(10));
+  emu.stop();
+  return r;
+}
+
+std::string key(const burin::sim::LoggedMove& m) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.3f %.3f %.3f %.3f", m.from.x, m.from.y, m.to.x, m.to.y);
+  return b;
+}
+
+std::vector<burin::sim::LoggedMove> pen_down(const std::string& log) {
+  std::vector<burin::sim::LoggedMove> out;
+  for (const auto& m : burin::sim::read_move_log(log))
+    if (m.pen_down) out.push_back(m);
+  return out;
+}
+
+double iou(const burin::MachineProfile& m, const std::vector<burin::sim::LoggedMove>& a,
+           const std::vector<burin::sim::LoggedMove>& b) {
+  burin::sim::Raster ra(m, "", {}), rb(m, "", {});
+  for (const auto& x : a) ra.draw(1, x.from, x.to);
+  for (const auto& x : b) rb.draw(1, x.from, x.to);
+  return burin::sim::ink_iou(ra, rb);
+}
+
+std::vector<std::uint8_t> png_ink(const std::string& path, int* w, int* h) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << path;
+  cairo_surface_flush(s);
+  *w = cairo_image_surface_get_width(s);
+  *h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  std::vector<std::uint8_t> ink(std::size_t(*w) * std::size_t(*h), 0);
+  for (int y = 0; data && y < *h; ++y)
+    for (int x = 0; x < *w; ++x) {
+      const unsigned char* p = data + y * stride + 4 * x;  // ARGB32 / RGB24, 8 bits a channel
+      ink[std::size_t(y) * std::size_t(*w) + std::size_t(x)] =
+          p[0] < 128 || p[1] < 128 || p[2] < 128;
+    }
+  cairo_surface_destroy(s);
+  return ink;
+}
+
+// Mark of each job line, from the journal's "m first count mark" records.
+std::vector<int> marks_from_journal(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<int> marks;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream w(line);
+    std::string k;
+    std::size_t first = 0, count = 0;
+    int mark = 0;
+    if (w >> k && k == "m" && w >> first >> count >> mark) marks.resize(first + count, mark);
+  }
+  return marks;
+}
+
+std::size_t journal_certain(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t certain = 0;
+  while (std::getline(in, line)) {
+    std::istringstream w(line);
+    std::string k;
+    std::size_t acked = 0, c = 0;
+    if (w >> k && k == "ack" && w >> acked >> c) certain = c;
+    if (k == "end") {
+      std::string outcome;
+      if (w >> outcome >> acked >> c) certain = c;
+    }
+  }
+  return certain;
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+std::vector<std::string> file_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+class PlotE2E : public ::testing::Test {
+ protected:
+  void SetUp() override { grbl_ = burin::load_machine_profile(kGrbl); }
+  // The uninterrupted reference drawing.
+  std::vector<burin::sim::LoggedMove> reference(const TempDir& d) {
+    auto emu = start_sim(grbl_, d.file("ref.log"));
+    const RunResult r = plot(*emu, kGrbl, d, {"--journal", d.file("ref.journal")});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return pen_down(d.file("ref.log"));
+  }
+  burin::MachineProfile grbl_;
+};
+
+}  // namespace
+
+TEST_F(PlotE2E, MainJobOnTheBuiltInSimulatorMatchesThePreview) {
+  TempDir d("main");
+  const RunResult p = run_burin(
+      {"plot", kScene, "--preview", d.file("plot.png"), "--journal", d.file("j"), "-q"}, kTimeout);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const RunResult v = run_burin({"preview", kScene, "-o", d.file("preview.png"), "-q"}, kTimeout);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+  const auto a = png_ink(d.file("plot.png"), &w1, &h1);
+  const auto b = png_ink(d.file("preview.png"), &w2, &h2);
+  ASSERT_EQ(w1, w2);
+  ASSERT_EQ(h1, h2);
+  std::size_t inked = 0;
+  for (auto x : a) inked += x;
+  EXPECT_GT(inked, 10000u);  // the picture is not blank
+  EXPECT_GE(burin::sim::ink_iou(a, b), 0.99);
+}
+
+TEST_F(PlotE2E, DisconnectThenResumeLosesNoMarkAndRedrawsNoFinishedOne) {
+  TempDir d("resume");
+  const auto ref = reference(d);
+  // Session 1: the link drops after 700 lines.
+  auto a = start_sim(grbl_, d.file("a.log"), burin::sim::Faults{.drop_after = 700});
+  const RunResult r1 = plot(*a, kGrbl, d);
+  ASSERT_EQ(r1.exit_code, 3) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "disconnected")) << r1.err;
+  const std::string journal = d.file("job.out.journal");
+  const std::size_t certain = journal_certain(journal);
+  const std::vector<int> marks = marks_from_journal(journal);
+  ASSERT_GT(certain, 100u);
+  ASSERT_LT(certain, 700u);
+  // Session 2: a fresh device, --resume.
+  auto b = start_sim(grbl_, d.file("b.log"));
+  const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+
+  const auto da = pen_down(d.file("a.log")), db = pen_down(d.file("b.log"));
+  std::set<std::string> drawn;
+  for (const auto& m : da) drawn.insert(key(m));
+  for (const auto& m : db) drawn.insert(key(m));
+  // No mark lost: every reference segment was drawn in one of the sessions.
+  std::size_t missing = 0;
+  for (const auto& m : ref) missing += !drawn.count(key(m));
+  EXPECT_EQ(missing, 0u);
+  std::vector<burin::sim::LoggedMove> both = da;
+  both.insert(both.end(), db.begin(), db.end());
+  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+
+  // No certainly finished mark drawn twice: map session 2's segments to marks through the
+  // reference run (its source line n is job line n - 2: the device also counted "$I").
+  std::map<std::string, int> mark_of;
+  for (const auto& m : ref) {
+    const long job_line = m.source_line - 2;
+    ASSERT_GE(job_line, 0);
+    ASSERT_LT(std::size_t(job_line), marks.size());
+    mark_of[key(m)] = marks[std::size_t(job_line)];
+  }
+  std::map<int, std::size_t> last_line;
+  for (std::size_t i = 0; i < marks.size(); ++i)
+    if (marks[i] >= 0) last_line[marks[i]] = i;
+  std::set<std::string> in_a;
+  for (const auto& m : da) in_a.insert(key(m));
+  std::set<int> redrawn;
+  for (const auto& m : db) {
+    ASSERT_TRUE(mark_of.count(key(m))) << "session 2 drew something not in the job: " << key(m);
+    const int mark = mark_of[key(m)];
+    EXPECT_GE(last_line[mark], certain) << "mark " << mark << " was certainly finished";
+    if (in_a.count(key(m))) redrawn.insert(mark);
+  }
+  // What is redrawn is the uncertain tail of session 1 only: a few marks at most.
+  EXPECT_LE(redrawn.size(), 4u);
+  std::printf("resume: %zu of %zu lines certain after the drop; %zu marks redrawn\n", certain,
+              marks.size(), redrawn.size());
+}
+
+TEST_F(PlotE2E, ErrorMidJobReportsLineTextAndMeaning) {
+  TempDir d("error");
+  auto emu = start_sim(grbl_, "", burin::sim::Faults{.error_at = 300});
+  const RunResult r = plot(*emu, kGrbl, d);
+  ASSERT_EQ(r.exit_code, 4) << r.err;
+  // The device counted "$I" as its line 1, so its line 300 is job line 299.
+  const std::vector<std::string> job = file_lines(d.file("job.out"));
+  ASSERT_GT(job.size(), 300u);
+  EXPECT_TRUE(contains(r.err, "error:20")) << r.err;
+  EXPECT_TRUE(contains(r.err, "line 299: " + job[298])) << r.err;
+  EXPECT_TRUE(contains(r.err, "Unsupported or invalid g-code command")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--resume")) << r.err;
+}
+
+TEST_F(PlotE2E, ErrorMidJobCanBeSkipped) {
+  TempDir d("error-continue");
+  auto emu = start_sim(grbl_, "", burin::sim::Faults{.error_at = 300});
+  const RunResult r = plot(*emu, kGrbl, d, {"--on-error", "continue"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(PlotE2E, AlarmStopsTheJob) {
+  TempDir d("alarm");
+  auto emu = start_sim(grbl_, "", burin::sim::Faults{.alarm_at = 300});
+  const RunResult r = plot(*emu, kGrbl, d);
+  ASSERT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(contains(r.err, "ALARM:1 Hard limit triggered")) << r.err;
+}
+
+TEST_F(PlotE2E, ResetMidJobStopsAndResumeFinishesTheDrawing) {
+  TempDir d("reset");
+  const auto ref = reference(d);
+  auto a = start_sim(grbl_, d.file("a.log"), burin::sim::Faults{.reset_at = 500});
+  const RunResult r1 = plot(*a, kGrbl, d);
+  ASSERT_EQ(r1.exit_code, 4) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "restarted mid-job")) << r1.err;
+  auto b = start_sim(grbl_, d.file("b.log"));
+  const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  auto both = pen_down(d.file("a.log"));
+  const auto db = pen_down(d.file("b.log"));
+  both.insert(both.end(), db.begin(), db.end());
+  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+}
+
+TEST_F(PlotE2E, GarbageReplyStopsCleanly) {
+  TempDir d("garble");
+  auto emu = start_sim(grbl_, "", burin::sim::Faults{.garble_at = 400});
+  const RunResult r = plot(*emu, kGrbl, d);
+  ASSERT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(contains(r.err, "unrecognised reply")) << r.err;
+}
+
+TEST_F(PlotE2E, SlowDeviceStillCompletes) {
+  TempDir d("slow");
+  const auto ref = reference(d);
+  auto emu = start_sim(grbl_, d.file("slow.log"), burin::sim::Faults{.latency_ms = 25});
+  const RunResult r = plot(*emu, kGrbl, d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(iou(grbl_, pen_down(d.file("slow.log")), ref), 0.99);
+}
+
+TEST_F(PlotE2E, SigintAbortsAndResumeCompletes) {
+  TempDir d("sigint");
+  const auto ref = reference(d);
+  // Real-time motion, so the job is still running when the signal comes.
+  auto a = start_sim(grbl_, d.file("a.log"), {}, 4.0);
+  const std::vector<std::string> args = {"plot",   kScene,           "--machine", kGrbl,
+                                         "--port", a->device_path(), "-o",        d.file("job.out"),
+                                         "-q"};
+  const RunResult r1 = run_burin(args, kTimeout, [](pid_t pid) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ::kill(pid, SIGINT);
+  });
+  a->stop();
+  ASSERT_EQ(r1.exit_code, 130) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "aborted by the user")) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "pen lifted")) << r1.err;
+  auto b = start_sim(grbl_, d.file("b.log"));
+  const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  auto both = pen_down(d.file("a.log"));
+  const auto db = pen_down(d.file("b.log"));
+  both.insert(both.end(), db.begin(), db.end());
+  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+}
+
+TEST_F(PlotE2E, HpglWithXonXoffAndWithEscBPolling) {
+  const burin::MachineProfile hp = burin::load_machine_profile(kHpgl);
+  TempDir d("hpgl");
+  const RunResult v = run_burin(
+      {"preview", kScene, "--machine", kHpgl, "-o", d.file("preview.png"), "-q"}, kTimeout);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  for (const char* flow : {"xon-xoff", "esc-b"}) {
+    SCOPED_TRACE(flow);
+    burin::sim::EmulatorOptions o;
+    o.speed = 40;  // fast, but slow enough that the 1 KB buffer fills
+    // A paced link: unpaced, the simulator reads the pty in 4 KB gulps, more than the slack
+    // its XOFF leaves (a pty has no wire speed; a UART would stop within a byte or two).
+    o.baud = 38400;
+    o.png_path = d.file(std::string(flow) + ".png");
+    auto emu = burin::sim::Emulator::start(hp, o);
+    const RunResult r = plot(*emu, kHpgl, d, {"--flow", flow});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const burin::sim::EmulatorStats s = emu->stats();
+    EXPECT_EQ(s.bytes_lost, 0);
+    // Whether the plotter needed XOFF here depends on its speed; that the host honours XOFF
+    // is tested against a device that does (HpglStreamer.XonXoffThroughThePortStopsTheHost).
+    std::printf("%s: %ld XOFF sent by the simulator\n", flow, s.xoff_sent);
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+    const auto a = png_ink(o.png_path, &w1, &h1);
+    const auto b = png_ink(d.file("preview.png"), &w2, &h2);
+    ASSERT_EQ(w1 * h1, w2 * h2);
+    EXPECT_GE(burin::sim::ink_iou(a, b), 0.99);
+  }
+}
