@@ -72,6 +72,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
     return EngineStatus::ok;
   }
   ++stats_.streamlines;
+  if (data != nullptr) ++stats_.secondary_streamlines;
   const std::size_t lo = seed - backward, hi = seed + forward;
   st = emit(lo, hi);
   if (st == EngineStatus::ok && options_.seeding == Seeding::neighbour)
