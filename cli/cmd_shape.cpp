@@ -222,6 +222,11 @@ Json to_json(const Field& f, const std::vector<std::string>& values, const std::
 // ---- the scene document ----
 
 Json read_doc(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".svg" || ext == ".SVG")
+    throw InputError(path, "",
+                     "burin shape edits JSON scenes; convert the drawing first: burin import " +
+                         path + " -o scene.json");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the scene file");
   std::stringstream text;

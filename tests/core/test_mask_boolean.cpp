@@ -39,19 +39,20 @@ double even_odd_area(const std::vector<Polyline>& mask) {
   return total;
 }
 
+constexpr int kSides = 720;  // polygons standing in for circles
 const Polyline kSquare{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
 
 TEST(MaskBoolean, RemovingADiscGivesTheExpectedArea) {
-  const auto mask = mask_difference({kSquare}, circle({50, 50}, 20));
-  const double expected = 10000 - ngon_area(20);
+  const auto mask = mask_difference({kSquare}, circle({50, 50}, 20, kSides));
+  const double expected = 10000 - ngon_area(20, kSides);
   EXPECT_NEAR(even_odd_area(mask), expected, 1e-3 * expected);
   EXPECT_NEAR(mask_area(mask), expected, 1e-3 * expected);
   EXPECT_EQ(mask.size(), 2u);  // outer square and the hole
 }
 
 TEST(MaskBoolean, AddingOverlappingAreaCountsTheOverlapOnce) {
-  const auto mask = mask_union({kSquare}, circle({100, 50}, 30));  // half of it overlaps
-  const double expected = 10000 + ngon_area(30) / 2;
+  const auto mask = mask_union({kSquare}, circle({100, 50}, 30, kSides));  // half of it overlaps
+  const double expected = 10000 + ngon_area(30, kSides) / 2;
   EXPECT_NEAR(even_odd_area(mask), expected, 1e-3 * expected);
   EXPECT_EQ(mask.size(), 1u);
 }
@@ -62,12 +63,13 @@ TEST(MaskBoolean, NestedCurvesStayHolesAndIslands) {
   const double holed = 10000 - 3600;
   EXPECT_NEAR(mask_area({kSquare, hole}), holed, 1e-9);
   // A disc inside the hole becomes an island; removing one from the solid ring makes a hole.
-  const auto island = mask_union({kSquare, hole}, circle({50, 50}, 10));
-  EXPECT_NEAR(even_odd_area(island), holed + ngon_area(10), 1e-3 * holed);
-  const auto ring = mask_difference({kSquare, hole}, circle({10, 50}, 5));
-  EXPECT_NEAR(even_odd_area(ring), holed - ngon_area(5), 1e-3 * holed);
+  const auto island = mask_union({kSquare, hole}, circle({50, 50}, 10, kSides));
+  EXPECT_NEAR(even_odd_area(island), holed + ngon_area(10, kSides), 1e-3 * holed);
+  const auto ring = mask_difference({kSquare, hole}, circle({10, 50}, 5, kSides));
+  EXPECT_NEAR(even_odd_area(ring), holed - ngon_area(5, kSides), 1e-3 * holed);
   // Removing area that is already a hole changes nothing.
-  EXPECT_NEAR(even_odd_area(mask_difference({kSquare, hole}, circle({50, 50}, 10))), holed, 1e-6);
+  EXPECT_NEAR(even_odd_area(mask_difference({kSquare, hole}, circle({50, 50}, 10, kSides))), holed,
+              1e-6);
 }
 
 TEST(MaskBoolean, BadCurvesAreNamed) {

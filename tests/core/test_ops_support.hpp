@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "burin/core/fields.hpp"
+#include "shape_builder.hpp"
 
 namespace burin::test {
 
@@ -21,16 +22,8 @@ inline HatchingShape grid_shape(BBox box, int cols, int rows, double width = 0.5
   return s;
 }
 
-// Regular n-gon approximating a circle (vertices at angles k * 360/n degrees).
-inline Polyline circle(Vec2 c, double r, int n = 720) {
-  Polyline p;
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * std::numbers::pi * k / n;
-    p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
-  }
-  return p;
-}
-inline double ngon_area(double r, int n = 720) {
+// circle(centre, r, n) comes from shape_builder.hpp: a regular n-gon, vertices at k * 360/n deg.
+inline double ngon_area(double r, int n) {
   return 0.5 * n * r * r * std::sin(2 * std::numbers::pi / n);
 }
 
