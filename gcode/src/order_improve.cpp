@@ -4,8 +4,8 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <deque>
 
 #include "burin/gcode/order.hpp"
@@ -14,6 +14,13 @@ namespace burin {
 namespace {
 
 constexpr double kEps = 1e-9;  // mm, gains below this are noise
+
+// CPU time of this thread: the safety cap should not fire because other processes are busy.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 struct EndCloud {  // nanoflann adaptor over both ends of every item
   const std::vector<Vec2>* points;
@@ -117,7 +124,7 @@ class Improver {
   Improver(Tour& tour, const ImproveOptions& options, ImproveReport& report)
       : t_(tour), options_(options), report_(report), in_queue_(tour.size(), true) {
     build_neighbours();
-    start_ = std::chrono::steady_clock::now();
+    start_ = thread_cpu_seconds();
     budget_ = options.evaluations_per_item * tour.size();
     // Long reversals dominate on big tours; skip moves that would move more than this.
     max_reversal_ = options.max_reversal   ? options.max_reversal
@@ -129,6 +136,7 @@ class Improver {
     std::deque<std::size_t> queue;
     for (std::size_t k = 0; k < t_.size(); ++k) queue.push_back(k);
     while (!queue.empty() && !out_of_budget()) {
+      report_.work = report_.evaluations + t_.work();
       const std::size_t a = queue.front();
       queue.pop_front();
       in_queue_[a] = false;
@@ -162,9 +170,7 @@ class Improver {
 
   bool out_of_budget() {
     if (report_.evaluations + t_.work() >= budget_) return report_.budget_exhausted = true;
-    if ((report_.evaluations & 1023) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
-            options_.max_seconds)
+    if ((report_.evaluations & 1023) == 0 && thread_cpu_seconds() - start_ > options_.max_seconds)
       return report_.time_capped = true;
     return false;
   }
@@ -265,7 +271,7 @@ class Improver {
   ImproveReport& report_;
   std::vector<bool> in_queue_;
   std::vector<std::size_t> neighbours_, touched_;
-  std::chrono::steady_clock::time_point start_;
+  double start_ = 0;  // s of this thread's CPU time
   std::size_t budget_ = 0, max_reversal_ = 0;
 };
 

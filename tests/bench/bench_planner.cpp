@@ -72,6 +72,7 @@ void run_ordering(benchmark::State& state, const std::vector<OrderItem>& items) 
   state.counters["moves"] = double(report.two_opt_moves + report.or_opt_moves);
   state.counters["time_capped"] = report.time_capped ? 1 : 0;
   state.counters["budget_hit"] = report.budget_exhausted ? 1 : 0;
+  state.counters["work_per_item"] = double(report.work) / double(items.size());
 }
 
 void BM_OrderRandomSegments(benchmark::State& state) {

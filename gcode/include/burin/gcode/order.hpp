@@ -23,14 +23,15 @@ struct OrderStep {
 };
 
 struct ImproveOptions {
-  double max_seconds = 1.0;                 // s, safety cap
-  std::size_t evaluations_per_item = 1000;  // work budget = this x items
-  int neighbours = 8;                       // candidate endpoints per endpoint
+  double max_seconds = 1.0;                // s of CPU time (this thread), safety cap
+  std::size_t evaluations_per_item = 500;  // work budget = this x items
+  int neighbours = 8;                      // candidate endpoints per endpoint
   std::size_t max_reversal = 0;  // items one move may reverse; 0 = auto (any up to 20k items,
                                  // else 30 sqrt(n)): long reversals dominate big tours
 };
 struct ImproveReport {
   std::size_t two_opt_moves = 0, or_opt_moves = 0, evaluations = 0;
+  std::size_t work = 0;  // units spent of the budget (evaluations + items moved)
   bool budget_exhausted = false, time_capped = false;
 };
 
