@@ -8,6 +8,7 @@
 
 #include "burin/plotter/grbl_codes.hpp"
 #include "reply_reader.hpp"
+#include "session_base.hpp"
 
 namespace burin::plotter {
 
@@ -40,13 +41,11 @@ struct Outgoing {
   bool sync = false;  // GRBL executes everything before it prior to acknowledging it
 };
 
-class GrblSession {
+class GrblSession : detail::SessionBase {
  public:
   GrblSession(Port& port, const std::vector<StreamLine>& lines, const GrblOptions& options,
               const StreamHooks& hooks)
-      : port_(port), lines_(lines), opt_(options), hooks_(hooks), reader_(port) {
-    report_.lines_total = lines.size();
-    report_.lines_acked = report_.lines_certain = std::min(options.first_line, lines.size());
+      : SessionBase(port, lines, options.first_line, hooks), opt_(options), reader_(port) {
     rx_ = options.rx_buffer;
     blocks_ = options.planner_blocks;
   }
@@ -60,22 +59,6 @@ class GrblSession {
   }
 
  private:
-  void log(const std::string& s) {
-    if (hooks_.on_log) hooks_.on_log(s);
-  }
-
-  bool stop(StreamStatus status, std::string message) {
-    report_.status = status;
-    report_.message = std::move(message);
-    return false;
-  }
-
-  bool port_failed(PortStatus s) {
-    return stop(
-        s == PortStatus::disconnected ? StreamStatus::disconnected : StreamStatus::port_error,
-        std::string(port_status_description(s)) + ": " + port_.last_error());
-  }
-
   bool send(const std::string& bytes) {
     const PortStatus s = port_.write(bytes, kWriteTimeoutMs);
     return s == PortStatus::ok || port_failed(s);
@@ -372,12 +355,8 @@ class GrblSession {
     update_counts(report_.lines_acked, report_.lines_acked);
   }
 
-  Port& port_;
-  const std::vector<StreamLine>& lines_;
   const GrblOptions& opt_;
-  const StreamHooks& hooks_;
   ReplyReader reader_;
-  StreamReport report_;
   int rx_, blocks_;
   bool locked_ = false, paused_ = false, program_hold_ = false;
   std::string state_;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "reply_reader.hpp"
+#include "session_base.hpp"
 
 namespace burin::plotter {
 
@@ -25,14 +26,11 @@ struct Outgoing {
   long job_index = -1;
 };
 
-class HpglSession {
+class HpglSession : detail::SessionBase {
  public:
   HpglSession(Port& port, const std::vector<StreamLine>& lines, const HpglOptions& options,
               const StreamHooks& hooks)
-      : port_(port), lines_(lines), opt_(options), hooks_(hooks), reader_(port) {
-    report_.lines_total = lines.size();
-    report_.lines_acked = report_.lines_certain = std::min(options.first_line, lines.size());
-  }
+      : SessionBase(port, lines, options.first_line, hooks), opt_(options), reader_(port) {}
 
   StreamReport run() {
     const auto start = Clock::now();
@@ -44,20 +42,6 @@ class HpglSession {
   }
 
  private:
-  void log(const std::string& s) {
-    if (hooks_.on_log) hooks_.on_log(s);
-  }
-  bool stop(StreamStatus status, std::string message) {
-    report_.status = status;
-    report_.message = std::move(message);
-    return false;
-  }
-  bool port_failed(PortStatus s) {
-    return stop(
-        s == PortStatus::disconnected ? StreamStatus::disconnected : StreamStatus::port_error,
-        std::string(port_status_description(s)) + ": " + port_.last_error());
-  }
-
   void build_queue() {
     for (const std::string& p : opt_.preamble) queue_.push_back({p + "\n", -1});
     setup_end_ = queue_.size();
@@ -184,8 +168,7 @@ class HpglSession {
     if (opt_.flow == HpglFlow::esc_b_polling || accounting_) {
       // Port flow control: up to one buffer more than fits, so the plotter's XOFF does the
       // fine control and the queue ahead of a query stays one buffer long.
-      const long margin =
-          opt_.flow == HpglFlow::esc_b_polling ? opt_.margin_bytes : -total_space_;
+      const long margin = opt_.flow == HpglFlow::esc_b_polling ? opt_.margin_bytes : -total_space_;
       const long need = static_cast<long>(o.bytes.size()) + margin;
       while (last_free_ - static_cast<long>(written_ - last_query_written_) < need) {
         long free_bytes = 0;
@@ -255,12 +238,8 @@ class HpglSession {
     }
   }
 
-  Port& port_;
-  const std::vector<StreamLine>& lines_;
   const HpglOptions& opt_;
-  const StreamHooks& hooks_;
   detail::ReplyReader reader_;
-  StreamReport report_;
   std::vector<Outgoing> queue_;
   std::size_t setup_end_ = 0, next_ = 0;
   std::size_t written_ = 0;             // bytes of the queue written so far

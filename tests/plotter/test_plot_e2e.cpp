@@ -148,6 +148,17 @@ class PlotE2E : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return pen_down(d.file("ref.log"));
   }
+  // Session 2 after an interrupted session 1 (logged in a.log): a fresh device, --resume;
+  // returns what both sessions drew.
+  std::vector<burin::sim::LoggedMove> resume_and_merge(const TempDir& d) {
+    auto b = start_sim(grbl_, d.file("b.log"));
+    const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
+    EXPECT_EQ(r2.exit_code, 0) << r2.err;
+    auto both = pen_down(d.file("a.log"));
+    const auto db = pen_down(d.file("b.log"));
+    both.insert(both.end(), db.begin(), db.end());
+    return both;
+  }
   burin::MachineProfile grbl_;
 };
 
@@ -264,13 +275,7 @@ TEST_F(PlotE2E, ResetMidJobStopsAndResumeFinishesTheDrawing) {
   const RunResult r1 = plot(*a, kGrbl, d);
   ASSERT_EQ(r1.exit_code, 4) << r1.err;
   EXPECT_TRUE(contains(r1.err, "restarted mid-job")) << r1.err;
-  auto b = start_sim(grbl_, d.file("b.log"));
-  const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
-  ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  auto both = pen_down(d.file("a.log"));
-  const auto db = pen_down(d.file("b.log"));
-  both.insert(both.end(), db.begin(), db.end());
-  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+  EXPECT_GE(iou(grbl_, resume_and_merge(d), ref), 0.99);
 }
 
 TEST_F(PlotE2E, GarbageReplyStopsCleanly) {
@@ -306,13 +311,7 @@ TEST_F(PlotE2E, SigintAbortsAndResumeCompletes) {
   ASSERT_EQ(r1.exit_code, 130) << r1.err;
   EXPECT_TRUE(contains(r1.err, "aborted by the user")) << r1.err;
   EXPECT_TRUE(contains(r1.err, "pen lifted")) << r1.err;
-  auto b = start_sim(grbl_, d.file("b.log"));
-  const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
-  ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  auto both = pen_down(d.file("a.log"));
-  const auto db = pen_down(d.file("b.log"));
-  both.insert(both.end(), db.begin(), db.end());
-  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+  EXPECT_GE(iou(grbl_, resume_and_merge(d), ref), 0.99);
 }
 
 TEST_F(PlotE2E, HpglWithXonXoffAndWithEscBPolling) {
