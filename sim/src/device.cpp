@@ -20,6 +20,12 @@ void Device::send(std::string text, double now) {
   out_.push_back(Pending{now + faults_.latency_ms / 1000.0, std::move(text)});
 }
 
+void Device::record(const Block& b) {
+  if (b.kind == Block::Kind::move) ++stats_.moves_executed;
+  ExecutedMove m;
+  if (executed_move_of(b, m)) executed_.push_back(m);
+}
+
 std::string Device::garble(const std::string& text) {
   // Flipped bits in the payload, line terminators intact: the host sees a line it cannot parse.
   std::string g;

@@ -38,7 +38,7 @@ GrblDevice::GrblDevice(const MachineProfile& profile, const Faults& faults, doub
 void GrblDevice::receive(std::string_view bytes, double now) {
   now_ = now;
   // Motion is brought up to date first: realtime bytes see the machine as it is now.
-  planner_.advance(now, [this](const Block& b) { on_done(b); });
+  planner_.advance(now, [this](const Block& b) { record(b); });
   for (char c : bytes) {
     const auto u = static_cast<unsigned char>(c);
     if (c == '?' || c == '!' || c == '~' || c == kSoftReset || u >= 0x80) {
@@ -83,7 +83,7 @@ void GrblDevice::soft_reset(double now, bool power_glitch) {
     ++stats_.alarms;
     state_ = State::alarm;
   }
-  planner_.clear([this](const Block& b) { on_done(b); });
+  planner_.clear([this](const Block& b) { record(b); });
   planner_.set_hold(false);
   pause_ = Pause::none;
   rx_.clear();
@@ -101,7 +101,7 @@ void GrblDevice::soft_reset(double now, bool power_glitch) {
 }
 
 void GrblDevice::raise_alarm(int code, double now) {
-  planner_.clear([this](const Block& b) { on_done(b); });
+  planner_.clear([this](const Block& b) { record(b); });
   gcode_.set_position(planner_.position());
   pending_.clear();
   line_waiting_ = false;
@@ -122,18 +122,10 @@ bool GrblDevice::within_travel(const Vec3& p) const {
          inside(p.y, profile_.travel_y, profile_.flip_y);
 }
 
-void GrblDevice::on_done(const Block& b) {
-  if (b.kind != Block::Kind::move) return;
-  ++stats_.moves_executed;
-  if (b.pen_down || b.from.x != b.to.x || b.from.y != b.to.y)
-    executed_.push_back(
-        ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
-}
-
 void GrblDevice::advance(double now) {
   now_ = now;
   for (int step = 0; step < kMaxParserSteps; ++step) {
-    planner_.advance(now, [this](const Block& b) { on_done(b); });
+    planner_.advance(now, [this](const Block& b) { record(b); });
     const bool progress = run_parser(now);
     if (had_blocks_ && planner_.empty() && !line_waiting_ && speed_ > 0 &&
         rx_.find_first_of("\r\n") == std::string::npos)

@@ -33,7 +33,6 @@ class GrblDevice : public Device {
   void answer(const std::string& text, double now);  // a line's answer (garble applies)
   std::string status_report() const;
   bool within_travel(const Vec3& p) const;
-  void on_done(const Block& b);
 
   GcodeInterpreter gcode_;
   MotionQueue planner_;

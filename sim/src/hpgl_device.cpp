@@ -140,14 +140,6 @@ void HpglDevice::flow_control(double now) {
   }
 }
 
-void HpglDevice::on_done(const Block& b) {
-  if (b.kind != Block::Kind::move) return;
-  ++stats_.moves_executed;
-  if (b.pen_down || b.from.x != b.to.x || b.from.y != b.to.y)
-    executed_.push_back(
-        ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
-}
-
 void HpglDevice::end_line() {
   stats_.lines_received = line_;
   if (line_ == faults_.garble_at) garble_next_ = true;
@@ -157,7 +149,7 @@ void HpglDevice::end_line() {
   }
   if (line_ == faults_.reset_at) {  // power glitch: buffer and motion lost, state as after IN
     buffer_.clear();
-    motion_.clear([this](const Block& b) { on_done(b); });
+    motion_.clear([this](const Block& b) { record(b); });
     hpgl_.initialize();
     ++stats_.resets;
   }
@@ -167,7 +159,7 @@ void HpglDevice::end_line() {
 void HpglDevice::advance(double now) {
   constexpr int kMaxInstructions = 4096;  // bounds one call
   for (int k = 0; k < kMaxInstructions; ++k) {
-    motion_.advance(now, [this](const Block& b) { on_done(b); });
+    motion_.advance(now, [this](const Block& b) { record(b); });
     if (!motion_.empty()) break;  // the 7475A has no look-ahead: one instruction at a time
     // Separators before an instruction: their line ends belong to the lines they close.
     while (!buffer_.empty() && !std::isalpha(static_cast<unsigned char>(buffer_[0]))) {

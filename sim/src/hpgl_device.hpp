@@ -34,7 +34,6 @@ class HpglDevice : public Device {
   void device_control(char op, const std::string& params, double now);
   void flow_control(double now);
   void reply(const std::string& text, double now);  // CR-terminated answer
-  void on_done(const Block& b);
   void end_line();  // a LF left the buffer: line counting and line-numbered faults
 
   HpglInterpreter hpgl_;

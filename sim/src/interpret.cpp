@@ -9,10 +9,9 @@ namespace burin::sim {
 
 namespace {
 void collect(const std::vector<Block>& blocks, std::vector<ExecutedMove>& out) {
+  ExecutedMove m;
   for (const Block& b : blocks)
-    if (b.kind == Block::Kind::move && (b.pen_down || b.from.x != b.to.x || b.from.y != b.to.y))
-      out.push_back(
-          ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}});
+    if (executed_move_of(b, m)) out.push_back(m);
 }
 }  // namespace
 

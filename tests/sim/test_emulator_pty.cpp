@@ -32,6 +32,7 @@ MachineProfile hpgl_machine() {
   m.rx_buffer = 1024;
   m.flow_control = FlowControl::xon_xoff;
   m.pen_up_delay = m.pen_down_delay = 0.01;
+  m.acceleration = 4000;  // mm/s^2, as in configs/machines/hp7475a.toml
   PaperProfile a4;
   a4.hpgl_x_max = 11040;
   a4.hpgl_y_max = 7721;
@@ -214,7 +215,8 @@ TEST(EmulatorPty, XonXoffStopsAndRestartsTheSender) {
 
 TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
   EmulatorOptions o;
-  o.speed = 200;
+  o.speed = 40;     // the plotter consumes slower than the host sends
+  o.baud = 115200;  // 11.5 KB/s: the host below writes slower than the line
   auto emu = start(hpgl_machine(), o);
   PtyHost host(emu->device_path());  // IXON off: the host reads XOFF/XON itself
   const std::string job = hpgl_job(600);
@@ -229,7 +231,7 @@ TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
     if (stopped) continue;
     host.write_all(job.substr(p, 16));
     p += 16;
-    std::this_thread::sleep_for(1ms);  // the host's own line pace (~16 KB/s)
+    std::this_thread::sleep_for(2ms);  // the host's own pace (~8 KB/s)
   }
   const bool idle = emu->wait_idle(30s);
   const EmulatorStats s = emu->stats();

@@ -41,6 +41,7 @@ class Device {
       : profile_(profile), faults_(faults), speed_(speed) {}
   void send(std::string text, double now);             // queued for now + latency
   static std::string garble(const std::string& text);  // what line noise makes of an answer
+  void record(const Block& b);  // a block finished: count it, keep it if it is a move
 
   MachineProfile profile_;
   Faults faults_;

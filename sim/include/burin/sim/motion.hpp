@@ -31,4 +31,13 @@ struct ExecutedMove {
   Vec2 from, to;  // machine XY
 };
 
+// A finished move block as the log and the raster see it: XY moves, and zero-length pen-down
+// moves (the pen touching the paper leaves a dot). False for dwells, pauses and Z-only lifts.
+inline bool executed_move_of(const Block& b, ExecutedMove& out) {
+  if (b.kind != Block::Kind::move) return false;
+  if (!b.pen_down && b.from.x == b.to.x && b.from.y == b.to.y) return false;
+  out = ExecutedMove{b.source_line, b.pen_down, b.pen, {b.from.x, b.from.y}, {b.to.x, b.to.y}};
+  return true;
+}
+
 }  // namespace burin::sim
