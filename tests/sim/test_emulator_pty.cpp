@@ -215,11 +215,11 @@ TEST(EmulatorPty, XonXoffStopsAndRestartsTheSender) {
 
 TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
   EmulatorOptions o;
-  o.speed = 40;     // the plotter consumes slower than the host sends
+  o.speed = 10;     // the plotter consumes slower than the host sends
   o.baud = 115200;  // 11.5 KB/s: the host below writes slower than the line
   auto emu = start(hpgl_machine(), o);
   PtyHost host(emu->device_path());  // IXON off: the host reads XOFF/XON itself
-  const std::string job = hpgl_job(600);
+  const std::string job = hpgl_job(200);  // 2.6 KB: more than the buffer
   bool stopped = false;
   int pauses = 0;
   for (std::size_t p = 0; p < job.size();) {
