@@ -108,8 +108,10 @@ std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib)
 // minus half the local width, over spine segments with arc length in [s_lo, s_hi].
 double outside_outline(const Spine& sp, Vec2 v, double s_lo, double s_hi) {
   double best = 1e300;
-  for (std::size_t i = 0; i + 1 < sp.p.size(); ++i) {
-    if (sp.s[i + 1] < s_lo || sp.s[i] > s_hi) continue;
+  // Only the segments in the arc-length window (binary search to its start).
+  const auto first = std::upper_bound(sp.s.begin(), sp.s.end(), s_lo);
+  const std::size_t from = first == sp.s.begin() ? 0 : std::size_t(first - sp.s.begin()) - 1;
+  for (std::size_t i = from; i + 1 < sp.p.size() && sp.s[i] <= s_hi; ++i) {
     const Vec2 d = sp.p[i + 1] - sp.p[i];
     const double len2 = dot(d, d);
     const double t = len2 > 0 ? std::clamp(dot(v - sp.p[i], d) / len2, 0.0, 1.0) : 0;
@@ -144,12 +146,16 @@ bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2& at) {
 }
 
 // Replaces each self-intersection loop by its crossing point (one point per vertex is kept,
-// the loop's vertices all moved onto the crossing). Looks ahead a bounded window.
-void cut_loops(Polyline& p) {
-  const std::size_t n = p.size(), window = n <= 512 ? n : 256;
-  for (std::size_t i = 0; i + 2 < n; ++i) {
+// the loop's vertices all moved onto the crossing). An offset curve at distance |o| loops only
+// where the spine turns tighter than |o|, so a loop spans at most a few |o| of spine: look
+// ahead only that far (arc length `reach`, from the spine's cumulative lengths `s`).
+void cut_loops(Polyline& p, const std::vector<double>& s, double reach) {
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i + 3 < n; ++i) {  // segment i against segments i+2 .. n-2
     if (p[i] == p[i + 1]) continue;
-    for (std::size_t j = std::min(n - 2, i + window); j >= i + 2; --j) {  // outermost loop first
+    std::size_t last = i + 2;
+    while (last + 2 < n && s[last + 1] - s[i + 1] <= reach) ++last;
+    for (std::size_t j = last; j >= i + 2; --j) {  // outermost loop first
       Vec2 at;
       if (p[j] == p[j + 1] || !crossing(p[i], p[i + 1], p[j], p[j + 1], at)) continue;
       for (std::size_t k = i + 1; k <= j; ++k) p[k] = at;
@@ -207,7 +213,13 @@ Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offse
     const Vec2 step = out[i] - out[i - 1];
     if (dot(step, dir[i - 1]) < 0 && dot(step, dir[i]) < 0) out[i] = out[i - 1];
   }
-  cut_loops(out);
+  std::vector<double> arc(n, 0.0);
+  double widest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) arc[i] = arc[i - 1] + seg[i - 1];
+    widest = std::max(widest, std::abs(offsets[i]));
+  }
+  cut_loops(out, arc, 8 * widest + 1e-9);
   return out;
 }
 

@@ -142,6 +142,31 @@ void BM_RealScene(benchmark::State& state) {
 }
 BENCHMARK(BM_RealScene)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// Real engine hatching at 10k+ marks: the A3 illustration with every spacing (and width and
+// step) divided by range(0)/10, so the engine lays many more, finer marks.
+void BM_RealSceneDense(benchmark::State& state) {
+  Scene scene = load_scene(BURIN_SOURCE_DIR "/configs/scenes/illustration-a3.json");
+  const double shrink = 10.0 / double(state.range(0));
+  for (HatchingShape& s : scene.shapes) {
+    for (double& v : s.spacing.values) v *= shrink;
+    for (double& v : s.width.values) v *= shrink;
+    s.step *= shrink;
+  }
+  const std::vector<Mark> marks = hatch_scene(scene, HatchOptions{});
+  const MachineProfile machine =
+      load_machine_profile(BURIN_SOURCE_DIR "/configs/machines/grbl-z-axis.toml");
+  PlanOptions greedy_only;
+  greedy_only.improve = false;
+  const Plan greedy = plan_marks(marks, machine, greedy_only);
+  Plan plan;
+  for (auto _ : state) plan = plan_marks(marks, machine, PlanOptions{});
+  const std::size_t bytes = byte_count(write_gcode(plan, machine, "A3"));
+  state.counters["marks"] = double(marks.size());
+  state.counters["travel_ratio"] = plan.stats.pen_up_mm / greedy.stats.pen_up_mm;
+  state.counters["gcode_bytes_per_m"] = double(bytes) / (plan.stats.pen_down_mm / 1000);
+}
+BENCHMARK(BM_RealSceneDense)->Arg(45)->Arg(140)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 }  // namespace burin
 
