@@ -54,7 +54,7 @@ class GridSeeds {
 
  private:
   BBox box_;
-  double step_ = 1;
+  double step_ = 1, cell_ = 1;  // mm: finest spacing, this level's spacing
   int level_ = 0;
   long i_ = 0, j_ = 0, ni_ = 0, nj_ = 0;
   bool coarsest_ = true, done_ = false;
@@ -115,7 +115,8 @@ class Engine {
   Vec2* line_seeds_ = nullptr;
   std::size_t line_seed_head_ = 0, line_seed_count_ = 0;
   SecondarySeed* secondary_ = nullptr;
-  std::size_t secondary_head_ = 0, secondary_tail_ = 0;
+  std::size_t secondary_head_ = 0, secondary_tail_ = 0;  // ring positions (mod capacity)
+  SecondarySeed popped_secondary_{};
   GridSeeds grid_seeds_;
   bool centre_tried_ = false;
   std::int32_t next_line_ = 0;

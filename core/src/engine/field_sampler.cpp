@@ -13,7 +13,7 @@ bool tensor_direction(double xx, double xy, double yy, Vec2& dir) {
   const double major = 0.5 * (xx + yy) + root;
   // Of the two algebraically equal eigenvector forms, take the better conditioned one.
   Vec2 v = xx >= yy ? Vec2{major - yy, xy} : Vec2{xy, major - xx};
-  const double len = length(v);
+  const double len = std::sqrt(v.x * v.x + v.y * v.y);
   if (!(len > 0)) return false;
   dir = v * (1.0 / len);
   return true;
@@ -98,7 +98,7 @@ FieldSample FieldSampler::sample(Vec2 p) const {
       for (int k = 0; k < 4; ++k) {
         if (!ok[k]) continue;
         const double dx = (k & 1) - fx, dy = (k >> 1) - fy;
-        const double dist = std::hypot(dx * cw_, dy * ch_);
+        const double dist = std::sqrt(dx * cw_ * dx * cw_ + dy * ch_ * dy * ch_);
         if (dist < 1e-12) {
           for (int m = 0; m < 4; ++m) w[m] = 0;
           w[k] = 1;

@@ -72,8 +72,13 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
     for (int r = std::max(r0, 0); r <= std::min(r1, rows_ - 1); ++r) {
       const bool edge_row = r == r0 || r == r1;
       const int cstep = edge_row ? 1 : std::max(1, c1 - c0);
+      // Rows and columns of cells this far from p cannot hold anything nearer than best.
+      const double ry = r < pr ? p.y - (y0_ + (r + 1) * w_) : r > pr ? (y0_ + r * w_) - p.y : 0;
+      if (ry > 0 && ry * ry >= best2) continue;
       for (int c = c0; c <= c1; c += cstep) {
         if (c < 0 || c >= cols_) continue;
+        const double rx = c < pc ? p.x - (x0_ + (c + 1) * w_) : c > pc ? (x0_ + c * w_) - p.x : 0;
+        if (rx > 0 && rx * rx + (ry > 0 ? ry * ry : 0) >= best2) continue;
         for (std::int32_t i = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; i >= 0;
              i = pool_[i].next) {
           const OccupancyPoint& q = pool_[i];

@@ -25,7 +25,7 @@ void GridSeeds::init(const BBox& box, double step) {
 }
 
 void GridSeeds::start_level() {
-  const double c = step_ * std::ldexp(1.0, level_);
+  const double c = cell_ = step_ * std::ldexp(1.0, level_);
   ni_ = static_cast<long>(std::floor(box_.width() / c + 1e-9)) + 1;
   nj_ = static_cast<long>(std::floor(box_.height() / c + 1e-9)) + 1;
   i_ = 0;
@@ -50,8 +50,7 @@ bool GridSeeds::next(Vec2& p) {
       ++j_;
     }
     if (!coarsest_ && i % 2 == 0 && j % 2 == 0) continue;  // a coarser level had it
-    const double c = step_ * std::ldexp(1.0, level_);
-    p = {box_.x0 + static_cast<double>(i) * c, box_.y0 + static_cast<double>(j) * c};
+    p = {box_.x0 + static_cast<double>(i) * cell_, box_.y0 + static_cast<double>(j) * cell_};
     return true;
   }
   return false;
@@ -111,9 +110,11 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
   }
   if (grid_seeds_.next(p)) return true;
   if (secondary_head_ < secondary_tail_) {
-    const SecondarySeed& s = secondary_[secondary_head_++];
-    p = s.p;
-    data = &s.data;
+    // A ring: the slot may be refilled while this seed grows, so it is copied out.
+    popped_secondary_ = secondary_[secondary_head_++ % plan_.secondary_capacity];
+    --secondary_per_cell_[field_cell(popped_secondary_.p)];
+    p = popped_secondary_.p;
+    data = &popped_secondary_.data;
     return true;
   }
   return false;

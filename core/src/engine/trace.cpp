@@ -27,7 +27,13 @@ double exit_param(Vec2 p, Vec2 q, const BBox& b) {
   return std::max(t, 0.0);
 }
 
-constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // bounds the secondary queue
+// sqrt of the squared length: std::hypot's overflow care costs a tenth of the run here.
+double span(Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // queued at once; bounds the ring
 constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length test
 }  // namespace
 
@@ -40,6 +46,9 @@ int Engine::self_gap(double spacing) const {
 EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.seeds_tried;
   if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
+  // Cheap rejection first: a seed too close for the smallest spacing is too close for its own.
+  if (data == nullptr && !occupancy_.at_least(p, (1 - kEpsilon) * plan_.min_spacing, barriers()))
+    return EngineStatus::ok;
   Known k;
   if (data != nullptr) {
     k = *data;
@@ -67,7 +76,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   if (forward + backward + 1 < kMinPoints) {
     occupancy_.roll_back_to(occupancy_mark);
     for (std::size_t i = secondary_mark; i < secondary_tail_; ++i)
-      --secondary_per_cell_[field_cell(secondary_[i].p)];
+      --secondary_per_cell_[field_cell(secondary_[i % plan_.secondary_capacity].p)];
     secondary_tail_ = secondary_mark;
     return EngineStatus::ok;
   }
@@ -94,8 +103,11 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
   for (;;) {
     if (added >= plan_.line_capacity) return EngineStatus::streamline_too_long;
     // Midpoint rule: direction at p + h/2 v(p), sign kept consistent with the last step.
-    const FieldSample mid = sampler_.sample(p + dir * (0.5 * h));
-    const Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
+    // A midpoint behind a barrier would sample the far side's field: use v(p) there.
+    const Vec2 pmid = p + dir * (0.5 * h);
+    const FieldSample mid = sampler_.sample(pmid);
+    Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
+    if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
     bool last = false;
     if (!box.contains(q)) {
@@ -110,7 +122,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
         last = true;
       }
     }
-    if (distance(p, q) < 1e-9 * h) return EngineStatus::ok;
+    if (span(p, q) < 1e-9 * h) return EngineStatus::ok;
 
     const FieldSample s = sampler_.sample(q);
     if (s.valid) {
@@ -128,7 +140,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
       q = p + (q - p) * t;
       factor = 0;
       last = true;
-      if (distance(p, q) < 1e-9 * h) {
+      if (span(p, q) < 1e-9 * h) {
         points_[sign > 0 ? origin + added : origin - added].width = 0;  // taper what we have
         return EngineStatus::ok;
       }
@@ -161,10 +173,11 @@ void Engine::add_secondary_candidates(Vec2 q, const Known& k) {
     if (!shape_.bbox.contains(c) || !sampler_.dead_at(c)) continue;
     const std::size_t cell = field_cell(c);
     if (secondary_per_cell_[cell] >= kSecondaryPerDeadCell) continue;
-    if (secondary_tail_ >= plan_.secondary_capacity) continue;  // cannot happen: 4 per cell
+    // Queued seeds never exceed 4 per dead cell, so the ring cannot overflow; checked anyway.
+    if (secondary_tail_ - secondary_head_ >= plan_.secondary_capacity) continue;
     if (barrier_grid_.blocked(q, c)) continue;
     ++secondary_per_cell_[cell];
-    secondary_[secondary_tail_++] = {c, k};
+    secondary_[secondary_tail_++ % plan_.secondary_capacity] = {c, k};
   }
 }
 
