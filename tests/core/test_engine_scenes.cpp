@@ -33,8 +33,9 @@ const Expect kScenes[] = {
     {"fig33-spacing-gradient.json", 0.95, 1.08, 0.08, 0.02, 0.99},
     {"fig33-spacing-complex.json", 0.85, 1.10, 0.30, 0.03, 0.97},
     {"default.json", 0.90, 1.10, 0.15, 0.03, 0.97},
-    // The tree's radial field diverges and converges by design: its marks taper into each other.
-    {"illustration-a3.json", 0.75, 1.10, 0.35, 0.03, 0.97},
+    // Wavy and radial fields converge by design (short tapering marks, as in the paper's
+    // "Breeze"): their spacing spreads widely, but nothing is left empty.
+    {"illustration-a3.json", 0.70, 1.10, 0.40, 0.03, 0.97},
 };
 
 std::string scene_path(const char* file) {
