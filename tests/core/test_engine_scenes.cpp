@@ -74,8 +74,8 @@ TEST_P(ExampleScene, MeetsItsQualityBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ExampleScene, ::testing::ValuesIn(kScenes),
-                         [](const ::testing::TestParamInfo<Expect>& info) {
-                           std::string name = info.param.file;
+                         [](const ::testing::TestParamInfo<Expect>& param_info) {
+                           std::string name = param_info.param.file;
                            name = name.substr(0, name.find('.'));
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
