@@ -123,7 +123,14 @@ void Engine::build() {
   sampler_.init(shape_, dead_, barriers());
   mask_.build(shape_);
   occupancy_.clear();
-  grid_seeds_.init(shape_.bbox, plan_.step);
+  // Neighbour seeding only needs the grid to find leftover gaps: a vertex spacing of a quarter
+  // of the smallest spacing finds every gap whose free disc exceeds d_sep by 0.18 d_sep, at a
+  // fraction of the cost when the step is much finer than the spacing. grid and line keep the
+  // paper's finest grid (cell = step).
+  const double finest = options_.seeding == Seeding::neighbour
+                            ? std::max(plan_.step, 0.25 * plan_.min_spacing)
+                            : plan_.step;
+  grid_seeds_.init(shape_.bbox, finest);
   if (options_.seeding == Seeding::line) build_line_seeds();
 }
 
