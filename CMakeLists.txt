@@ -24,7 +24,9 @@ endif()
 # Warnings for burin's own targets; third-party headers come in as SYSTEM includes.
 add_library(burin_warnings INTERFACE)
 target_compile_options(burin_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion $<$<BOOL:${BURIN_WERROR}>:-Werror>)
+  -Wno-sign-conversion $<$<BOOL:${BURIN_WERROR}>:-Werror>
+  # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(BURIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

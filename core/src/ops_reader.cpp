@@ -57,7 +57,8 @@ bool OpReader::has(const char* key) const {
 }
 
 void OpReader::allow_only(std::initializer_list<const char*> keys) const {
-  for (const auto& [key, value] : op_.items()) {
+  for (const auto& item : op_.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 can't capture one
     if (key == "op") continue;
     if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
       std::string known;

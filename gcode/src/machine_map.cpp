@@ -19,8 +19,9 @@ Vec2 from_origin_corner(Vec2 p, Origin origin, const PaperProfile& paper) {
 }
 
 Vec2 hpgl_centre(const PaperProfile& paper) {
-  return {0.5 * double(paper.hpgl_x_min + paper.hpgl_x_max),
-          0.5 * double(paper.hpgl_y_min + paper.hpgl_y_max)};
+  // Whole plotter units, so centring adds no half-unit shift on top of the writer's rounding.
+  return {double((paper.hpgl_x_min + paper.hpgl_x_max) / 2),
+          double((paper.hpgl_y_min + paper.hpgl_y_max) / 2)};
 }
 
 }  // namespace

@@ -88,9 +88,7 @@ TEST_P(GoldenImage, MachineDrawsWhatWasPlanned) {
   std::printf("[ golden   ] %s: IoU %.4f vs plan, %.4f vs plan on the device grid (10 px/mm)\n",
               GetParam(), iou, iou_grid);
   EXPECT_GE(iou_grid, kMinIou) << "interpreter or raster lose or misplace ink";
-  // 0.025 mm HPGL units move 3-pixel strokes by up to 1/8 pixel: that alone costs a few
-  // percent of IoU on thin diagonal lines, so the raw bound differs by dialect.
-  EXPECT_GE(iou, m.dialect == Dialect::hpgl ? 0.95 : kMinIou);
+  EXPECT_GE(iou, kMinIou);
 }
 
 INSTANTIATE_TEST_SUITE_P(Machines, GoldenImage,
