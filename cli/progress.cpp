@@ -23,7 +23,9 @@ Progress::Progress(std::string label, std::size_t total, bool quiet)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+  finish();
+}
 
 void Progress::update(std::size_t done, const std::string& detail) {
   if (quiet_ || finished_) return;
@@ -45,9 +47,8 @@ void Progress::update(std::size_t done, const std::string& detail) {
                  fraction * 100, done, total_, label_.c_str(), clock_text(elapsed).c_str(),
                  eta.c_str(), detail.c_str());
   } else {
-    std::fprintf(stderr, "progress: %.0f%% %zu/%zu %s elapsed %s eta %s %s\n", fraction * 100,
-                 done, total_, label_.c_str(), clock_text(elapsed).c_str(), eta.c_str(),
-                 detail.c_str());
+    std::fprintf(stderr, "progress: %.0f%% %zu/%zu %s elapsed %s eta %s %s\n", fraction * 100, done,
+                 total_, label_.c_str(), clock_text(elapsed).c_str(), eta.c_str(), detail.c_str());
   }
   std::fflush(stderr);
 }

@@ -218,7 +218,7 @@ TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
   o.speed = 10;     // the plotter consumes slower than the host sends
   o.baud = 115200;  // 11.5 KB/s: the host below writes slower than the line
   auto emu = start(hpgl_machine(), o);
-  PtyHost host(emu->device_path());  // IXON off: the host reads XOFF/XON itself
+  PtyHost host(emu->device_path());       // IXON off: the host reads XOFF/XON itself
   const std::string job = hpgl_job(200);  // 2.6 KB: more than the buffer
   bool stopped = false;
   int pauses = 0;

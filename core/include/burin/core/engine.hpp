@@ -22,12 +22,12 @@ struct EngineOptions {
 
 struct EngineRun {
   EngineStatus status = EngineStatus::ok;
-  std::size_t marks = 0;        // marks emitted (pieces after clipping to the mask)
-  std::size_t points = 0;       // points emitted
-  std::size_t streamlines = 0;  // streamlines accepted (before clipping)
-  std::size_t seeds_tried = 0;  // seeds popped from all queues
+  std::size_t marks = 0;                  // marks emitted (pieces after clipping to the mask)
+  std::size_t points = 0;                 // points emitted
+  std::size_t streamlines = 0;            // streamlines accepted (before clipping)
+  std::size_t seeds_tried = 0;            // seeds popped from all queues
   std::size_t secondary_streamlines = 0;  // accepted streamlines grown from secondary seeds
-  std::size_t arena_used = 0;   // bytes of the arena actually carved
+  std::size_t arena_used = 0;             // bytes of the arena actually carved
 };
 
 // Exact number of arena bytes run_engine() carves for this shape and these options;

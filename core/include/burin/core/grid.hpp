@@ -22,7 +22,9 @@ struct Grid {
 
   Grid() = default;
   Grid(int c, int r, T fill) : cols(c), rows(r), values(std::size_t(c) * std::size_t(r), fill) {}
-  T& at(int col, int row) { return values[std::size_t(row) * std::size_t(cols) + std::size_t(col)]; }
+  T& at(int col, int row) {
+    return values[std::size_t(row) * std::size_t(cols) + std::size_t(col)];
+  }
   const T& at(int col, int row) const {
     return values[std::size_t(row) * std::size_t(cols) + std::size_t(col)];
   }

@@ -10,15 +10,15 @@ namespace burin {
 
 struct HatchingShape {
   std::string name;
-  int pen = 1;                    // pen / layer number (>= 1); plotted one pen after another
-  BBox bbox;                      // mm
-  int cols = 0, rows = 0;         // field resolution
-  ScalarGrid width;               // mm, mark width at each cell centre
-  ScalarGrid spacing;             // mm, distance between mark spines (d_sep)
-  TensorGrid direction;           // structure tensors
-  std::vector<Polyline> mask;     // closed curves, even-odd, may nest, never intersect
-  std::vector<Polyline> barriers; // open polylines
-  double step = 0;                // mm integration step; 0 = smallest spacing in the field
+  int pen = 1;                     // pen / layer number (>= 1); plotted one pen after another
+  BBox bbox;                       // mm
+  int cols = 0, rows = 0;          // field resolution
+  ScalarGrid width;                // mm, mark width at each cell centre
+  ScalarGrid spacing;              // mm, distance between mark spines (d_sep)
+  TensorGrid direction;            // structure tensors
+  std::vector<Polyline> mask;      // closed curves, even-odd, may nest, never intersect
+  std::vector<Polyline> barriers;  // open polylines
+  double step = 0;                 // mm integration step; 0 = smallest spacing in the field
   // Cell geometry helpers.
   double cell_w() const { return bbox.width() / cols; }
   double cell_h() const { return bbox.height() / rows; }
