@@ -9,6 +9,7 @@
 #include "burin/core/marks_io.hpp"
 #include "burin/core/scene_io.hpp"
 #include "commands.hpp"
+#include "pipeline.hpp"
 #include "progress.hpp"
 
 namespace burin::cli {
@@ -61,29 +62,8 @@ void run_hatch(const HatchArgs& args) {
   options.seeding = seeding_of(args.seeding);
   options.step = args.step;
 
-  // One shape at a time, so the progress bar moves on scenes with many shapes.
-  std::vector<Mark> marks;
   HatchStats total;
-  {
-    Progress progress("shapes", scene.shapes.size(), args.quiet);
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-      Scene one;
-      one.canvas_width = scene.canvas_width;
-      one.canvas_height = scene.canvas_height;
-      one.source = scene.source;
-      one.shapes.push_back(scene.shapes[i]);
-      HatchStats stats;
-      std::vector<Mark> part = hatch_scene(one, options, &stats);
-      for (Mark& m : part) m.shape_index = int(i);
-      marks.insert(marks.end(), std::make_move_iterator(part.begin()),
-                   std::make_move_iterator(part.end()));
-      total.marks += stats.marks;
-      total.points += stats.points;
-      total.arena_bytes = std::max(total.arena_bytes, stats.arena_bytes);
-      total.milliseconds += stats.milliseconds;
-      progress.update(i + 1, scene.shapes[i].name);
-    }
-  }
+  const std::vector<Mark> marks = hatch_with_progress(scene, options, args.quiet, &total);
   write_file_atomically(args.output, [&](std::ostream& out) {
     if (svg)
       write_marks_svg(out, marks, scene, {args.show_mask});

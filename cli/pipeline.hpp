@@ -1,12 +1,18 @@
 // Shared glue for every command that turns a scene into pen paths: load -> hatch -> plan.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "burin/core/hatch.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin::cli {
+
+// Hatches one shape at a time so the progress bar moves on scenes with many shapes; marks keep
+// their shape's index. Sums the per-shape stats into *total (arena_bytes: the largest) if given.
+std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,
+                                      HatchStats* total = nullptr);
 
 // Loads the scene (JSON or SVG), hatches it, plans the marks for `machine`. Progress and a
 // one-line summary go to stderr unless quiet. Throws InputError / std::runtime_error.
