@@ -28,7 +28,10 @@ target_compile_options(burin_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
   # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(BURIN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # vptr is off: CGAL's In_place_list downcasts list nodes to their derived face/vertex types,
+  # which UBSan's vptr check reports although the objects are of those types.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
