@@ -81,6 +81,8 @@ class Engine {
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
   void add_secondary_candidates(Vec2 q, const Known& k);
   int self_gap(double spacing) const;
+  // True if a recent rejection witness lies within `radius` of p, unhidden by barriers.
+  bool witnessed(Vec2 p, double radius) const;
   // clip.cpp
   EngineStatus emit(std::size_t lo, std::size_t hi);
   void emit_range(std::size_t first, std::size_t last);
@@ -119,6 +121,11 @@ class Engine {
   SecondarySeed popped_secondary_{};
   GridSeeds grid_seeds_;
   bool centre_tried_ = false;
+  // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
+  // points newer than a rejection are ever rolled back).
+  static constexpr std::size_t kWitnesses = 4;
+  Vec2 witness_[kWitnesses];
+  std::size_t witness_next_ = 0;
   std::int32_t next_line_ = 0;
 };
 

@@ -5,6 +5,29 @@
 
 namespace burin::engine {
 
+namespace {
+// Shorter runs have tighter boxes (more skipped) but cost more list steps; 16 points at the
+// usual step of a tenth of the spacing is about one cell across.
+constexpr std::int32_t kMaxRunPoints = 16;
+
+// One float step (or more) below / above v: the box only has to contain its points.
+float round_down(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? f - (std::fabs(f) * 0x1p-22f + 0x1p-126f) : f;
+}
+float round_up(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? f + (std::fabs(f) * 0x1p-22f + 0x1p-126f) : f;
+}
+
+// Squared distance from p to the box, a lower bound for every point in the run.
+double box_distance2(const OccupancyRun& r, Vec2 p) {
+  const double ex = std::max({double(r.x0) - p.x, p.x - double(r.x1), 0.0});
+  const double ey = std::max({double(r.y0) - p.y, p.y - double(r.y1), 0.0});
+  return ex * ex + ey * ey;
+}
+}  // namespace
+
 double Occupancy::cell_size(double width, double height, double min_spacing) {
   double w = min_spacing;
   if (std::min(width, height) / w < 15) w = std::min(width, height) / 15;
@@ -17,6 +40,7 @@ void Occupancy::set_geometry(double x0, double y0, double width, double height,
   x0_ = x0;
   y0_ = y0;
   w_ = cell_size(width, height, min_spacing);
+  inv_w_ = 1 / w_;
   cols_ = std::max(1, static_cast<int>(std::ceil(width / w_ - 1e-9)));
   rows_ = std::max(1, static_cast<int>(std::ceil(height / w_ - 1e-9)));
   max_ring_ = std::max(cols_, rows_);
@@ -24,48 +48,89 @@ void Occupancy::set_geometry(double x0, double y0, double width, double height,
 
 void Occupancy::carve(Carver& carver, std::size_t point_capacity) {
   head_ = carver.take<std::int32_t>(std::size_t(cols_) * std::size_t(rows_));
-  pool_ = carver.take<OccupancyPoint>(point_capacity);
+  points_ = carver.take<Vec2>(point_capacity);
+  index_ = carver.take<std::int32_t>(point_capacity);
+  runs_ = carver.take<OccupancyRun>(point_capacity);
   capacity_ = point_capacity;
 }
 
 void Occupancy::clear() {
   for (std::size_t i = 0, n = std::size_t(cols_) * std::size_t(rows_); i < n; ++i) head_[i] = -1;
-  used_ = 0;
+  used_ = runs_used_ = 0;
 }
 
+// Clamping before the conversion makes floor() unnecessary and keeps far-away points defined.
+int Occupancy::column_of(double x) const {
+  return static_cast<int>(std::clamp((x - x0_) * inv_w_, 0.0, double(cols_ - 1)));
+}
+int Occupancy::row_of(double y) const {
+  return static_cast<int>(std::clamp((y - y0_) * inv_w_, 0.0, double(rows_ - 1)));
+}
 std::size_t Occupancy::cell_of(double x, double y) const {
-  const int c = std::clamp(static_cast<int>(std::floor((x - x0_) / w_)), 0, cols_ - 1);
-  const int r = std::clamp(static_cast<int>(std::floor((y - y0_) / w_)), 0, rows_ - 1);
-  return std::size_t(r) * std::size_t(cols_) + std::size_t(c);
+  return std::size_t(row_of(y)) * std::size_t(cols_) + std::size_t(column_of(x));
 }
 
 bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
   if (used_ >= capacity_) return false;
   const std::size_t cell = cell_of(p.x, p.y);
-  pool_[used_] = {p.x, p.y, head_[cell], line, index, 0};
-  head_[cell] = static_cast<std::int32_t>(used_);
+  const auto slot = static_cast<std::int32_t>(used_);
+  const std::int32_t h = head_[cell];
+  // The newest point of the pool continues the cell's newest run: extend it.
+  if (h >= 0 && runs_[h].line == line && runs_[h].first + runs_[h].count == slot &&
+      runs_[h].count < kMaxRunPoints) {
+    OccupancyRun& r = runs_[h];
+    r.x0 = std::min(r.x0, round_down(p.x));
+    r.y0 = std::min(r.y0, round_down(p.y));
+    r.x1 = std::max(r.x1, round_up(p.x));
+    r.y1 = std::max(r.y1, round_up(p.y));
+    r.index_lo = std::min(r.index_lo, index);
+    r.index_hi = std::max(r.index_hi, index);
+    ++r.count;
+  } else {
+    // Never fuller than the point pool, whose check came first.
+    const auto run = static_cast<std::int32_t>(runs_used_++);
+    runs_[run] = {round_down(p.x),
+                  round_down(p.y),
+                  round_up(p.x),
+                  round_up(p.y),
+                  slot,
+                  1,
+                  h,
+                  line,
+                  index,
+                  index};
+    head_[cell] = run;
+  }
+  points_[used_] = p;
+  index_[used_] = index;
   ++used_;
   return true;
 }
 
 void Occupancy::roll_back_to(std::size_t size) {
+  // The newest point is the last of its cell's head run, and a run emptied this way is the
+  // newest run: both pools shrink like stacks. Boxes and position ranges stay as they were,
+  // which only makes them looser.
   while (used_ > size) {
     --used_;
-    const OccupancyPoint& q = pool_[used_];
-    head_[cell_of(q.x, q.y)] = q.next;
+    const std::size_t cell = cell_of(points_[used_].x, points_[used_].y);
+    OccupancyRun& r = runs_[head_[cell]];
+    if (--r.count == 0) {
+      head_[cell] = r.next;
+      --runs_used_;
+    }
   }
 }
 
 double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_line,
                            std::int32_t self_index, std::int32_t self_gap,
-                           const SegmentGrid* barriers) const {
-  const int pc = std::clamp(static_cast<int>(std::floor((p.x - x0_) / w_)), 0, cols_ - 1);
-  const int pr = std::clamp(static_cast<int>(std::floor((p.y - y0_) / w_)), 0, rows_ - 1);
+                           const SegmentGrid* barriers, Vec2* witness) const {
+  const int pc = column_of(p.x), pr = row_of(p.y);
   // k x k rings with k = min(2 l_max + 1, 2 ceil(dmax / w) + 1).
-  const int rings = std::min(max_ring_, static_cast<int>(std::ceil(dmax / w_)));
+  const int rings = std::min(max_ring_, static_cast<int>(std::ceil(dmax * inv_w_)));
   const double dmin2 = dmin * dmin;
   double best2 = dmax * dmax;
-  bool found = false;
+  std::int32_t best = -1;
   const bool check_barriers = barriers != nullptr && !barriers->empty();
   for (int ring = 0; ring <= rings; ++ring) {
     const int r0 = pr - ring, r1 = pr + ring, c0 = pc - ring, c1 = pc + ring;
@@ -79,17 +144,26 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
         if (c < 0 || c >= cols_) continue;
         const double rx = c < pc ? p.x - (x0_ + (c + 1) * w_) : c > pc ? (x0_ + c * w_) - p.x : 0;
         if (rx > 0 && rx * rx + (ry > 0 ? ry * ry : 0) >= best2) continue;
-        for (std::int32_t i = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; i >= 0;
-             i = pool_[i].next) {
-          const OccupancyPoint& q = pool_[i];
-          if (q.line == self_line && std::abs(q.index - self_index) < self_gap) continue;
-          const double dx = q.x - p.x, dy = q.y - p.y;
-          const double d2 = dx * dx + dy * dy;
-          if (d2 >= best2) continue;
-          if (check_barriers && barriers->blocked(p, {q.x, q.y})) continue;
-          if (d2 <= dmin2) return dmin;
-          best2 = d2;
-          found = true;
+        for (std::int32_t k = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; k >= 0;
+             k = runs_[k].next) {
+          const OccupancyRun& run = runs_[k];
+          if (box_distance2(run, p) >= best2) continue;
+          const bool self = run.line == self_line;
+          if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
+            continue;  // all of it too close along our own streamline
+          for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
+            const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 >= best2) continue;
+            if (self && std::abs(index_[i] - self_index) < self_gap) continue;
+            if (check_barriers && barriers->blocked(p, points_[i])) continue;
+            if (d2 <= dmin2) {
+              if (witness != nullptr) *witness = points_[i];
+              return dmin;
+            }
+            best2 = d2;
+            best = i;
+          }
         }
       }
     }
@@ -97,11 +171,13 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
     const double reach = ring * w_;
     if (best2 <= reach * reach) break;
   }
-  return found ? std::sqrt(best2) : dmax;  // exactly dmax: sqrt(dmax^2) may round below
+  if (best < 0) return dmax;  // exactly dmax: sqrt(dmax^2) may round below
+  if (witness != nullptr) *witness = points_[best];
+  return std::sqrt(best2);
 }
 
-bool Occupancy::at_least(Vec2 p, double dmin, const SegmentGrid* barriers) const {
-  return distance(p, (1 - kEpsilon) * dmin, dmin, -1, 0, 0, barriers) >= dmin;
+bool Occupancy::at_least(Vec2 p, double dmin, const SegmentGrid* barriers, Vec2* witness) const {
+  return distance(p, at_least_radius(dmin), dmin, -1, 0, 0, barriers, witness) >= dmin;
 }
 
 }  // namespace burin::engine

@@ -1,8 +1,11 @@
-// The occupancy grid (paper 6.2): points of finished streamlines binned in square cells,
-// each cell a singly linked list threaded through one fixed pool. The streamline in progress
-// is inserted as it grows (so it can avoid itself when it loops); a rejected streamline is
-// rolled back, which is cheap because its points are the newest in the pool and at the head
-// of every list they joined.
+// The occupancy grid (paper 6.2): points of finished streamlines binned in square cells.
+// Consecutive points of one streamline inside one cell form a run, stored contiguously with a
+// conservative bounding box and range of streamline positions, so a distance query skips whole
+// runs that are too far away or too close along its own streamline, and scans the rest as a
+// flat array instead of chasing one link per point. Each cell holds a singly linked list of
+// runs, all in fixed pools. The streamline in progress is inserted as it grows (so it can
+// avoid itself when it loops); a rejected streamline is rolled back, which is cheap because
+// its points and runs are the newest in the pools and at the head of every list they joined.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -13,12 +16,16 @@
 
 namespace burin::engine {
 
-struct OccupancyPoint {
-  double x, y;         // mm
-  std::int32_t next;   // next point in the same cell, -1 ends the list
-  std::int32_t line;   // streamline id
-  std::int32_t index;  // position along its streamline (seed 0, forward +, backward -)
-  std::int32_t pad;
+constexpr double kEpsilon = 0.001;  // paper 6.2.2
+
+struct OccupancyRun {
+  float x0, y0, x1, y1;   // mm, bounding box of the run's points, rounded outward
+  std::int32_t first;     // pool slot of the first point; the run is [first, first + count)
+  std::int32_t count;     // points
+  std::int32_t next;      // next run in the same cell, -1 ends the list
+  std::int32_t line;      // streamline id
+  std::int32_t index_lo;  // smallest and largest position along the streamline
+  std::int32_t index_hi;  // (seed 0, forward +, backward -) of any point ever in the run
 };
 
 class Occupancy {
@@ -27,6 +34,7 @@ class Occupancy {
   // is >= 15 cells and its larger one <= 500 cells.
   static double cell_size(double width, double height, double min_spacing);
   void set_geometry(double x0, double y0, double width, double height, double min_spacing);
+  // Every point may start its own run, so runs get the same capacity as points.
   void carve(Carver& carver, std::size_t point_capacity);
   void clear();
 
@@ -41,21 +49,27 @@ class Occupancy {
 
   // DISTTONEARESTSTREAMLINE: the distance from p to the nearest stored point, clamped to
   // [dmin, dmax]; points of `self_line` closer than `self_gap` positions to `self_index` and
-  // points hidden behind a barrier are ignored.
+  // points hidden behind a barrier are ignored. `witness`, if given, receives the point that
+  // decided a result below dmax (unchanged otherwise).
   double distance(Vec2 p, double dmin, double dmax, std::int32_t self_line, std::int32_t self_index,
-                  std::int32_t self_gap, const SegmentGrid* barriers) const;
-  // ATLEASTTHISFARAWAY (6.2.2).
-  bool at_least(Vec2 p, double dmin, const SegmentGrid* barriers) const;
+                  std::int32_t self_gap, const SegmentGrid* barriers,
+                  Vec2* witness = nullptr) const;
+  // ATLEASTTHISFARAWAY (6.2.2); on false, `witness` (if given) is a stored point that proves
+  // it: one within at_least_radius(dmin) of p, not hidden by a barrier.
+  bool at_least(Vec2 p, double dmin, const SegmentGrid* barriers, Vec2* witness = nullptr) const;
+  static double at_least_radius(double dmin) { return (1 - kEpsilon) * dmin; }
 
  private:
+  int column_of(double x) const;
+  int row_of(double y) const;
   std::size_t cell_of(double x, double y) const;
-  double x0_ = 0, y0_ = 0, w_ = 1;
+  double x0_ = 0, y0_ = 0, w_ = 1, inv_w_ = 1;
   int cols_ = 0, rows_ = 0, max_ring_ = 0;
-  std::int32_t* head_ = nullptr;
-  OccupancyPoint* pool_ = nullptr;
-  std::size_t used_ = 0, capacity_ = 0;
+  std::int32_t* head_ = nullptr;  // per cell: newest run, -1 when empty
+  Vec2* points_ = nullptr;
+  std::int32_t* index_ = nullptr;  // per point: position along its streamline
+  OccupancyRun* runs_ = nullptr;
+  std::size_t used_ = 0, runs_used_ = 0, capacity_ = 0;
 };
-
-constexpr double kEpsilon = 0.001;  // paper 6.2.2
 
 }  // namespace burin::engine

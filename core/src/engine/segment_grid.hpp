@@ -73,6 +73,8 @@ class SegmentGrid {
     const double bx = (q.x - x0_) / cw_, by = (q.y - y0_) / ch_;
     int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
     const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+    if (ix == ex && iy == ey)  // most steps stay inside one cell
+      return ix >= 0 && iy >= 0 && ix < cols_ && iy < rows_ && !bin_empty(ix, iy) && f(ix, iy);
     const double dx = bx - ax, dy = by - ay;
     const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
     const double inf = 1e300;

@@ -37,6 +37,18 @@ constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // queued at once; bounds the
 constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length test
 }  // namespace
 
+bool Engine::witnessed(Vec2 p, double radius) const {
+  const std::size_t n = std::min<std::size_t>(witness_next_, kWitnesses);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 w = witness_[i];
+    const double dx = w.x - p.x, dy = w.y - p.y;
+    if (dx * dx + dy * dy <= radius * radius &&
+        (barriers() == nullptr || !barriers()->blocked(p, w)))
+      return true;
+  }
+  return false;
+}
+
 int Engine::self_gap(double spacing) const {
   // A streamline ignores its own points closer than ~3 spacings along it, so it can still
   // notice itself when it comes back around (loops in vortex fields).
@@ -47,8 +59,17 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.seeds_tried;
   if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
   // Cheap rejection first: a seed too close for the smallest spacing is too close for its own.
-  if (data == nullptr && !occupancy_.at_least(p, (1 - kEpsilon) * plan_.min_spacing, barriers()))
-    return EngineStatus::ok;
+  // Seeds come in runs along their parent, so a point that rejected one of the last few
+  // usually rejects this one too without a grid search (the very answer at_least would give).
+  const double min_sep = (1 - kEpsilon) * plan_.min_spacing;
+  if (data == nullptr) {
+    if (witnessed(p, Occupancy::at_least_radius(min_sep))) return EngineStatus::ok;
+    Vec2 w;
+    if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
+      witness_[witness_next_++ % kWitnesses] = w;
+      return EngineStatus::ok;
+    }
+  }
   Known k;
   if (data != nullptr) {
     k = *data;
@@ -57,8 +78,11 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
     if (!s.valid || !s.dir_valid) return EngineStatus::ok;  // indeterminate: discarded (6.5)
     k = {s.width, s.spacing, s.dir};
   }
-  // ATLEASTTHISFARAWAY(p, (1 - eps) d_sep) (6.2.2).
-  if (!occupancy_.at_least(p, (1 - kEpsilon) * k.spacing, barriers())) return EngineStatus::ok;
+  // ATLEASTTHISFARAWAY(p, (1 - eps) d_sep) (6.2.2); the same test as above if d_sep is the
+  // smallest spacing.
+  const double sep = (1 - kEpsilon) * k.spacing;
+  if ((data != nullptr || sep != min_sep) && !occupancy_.at_least(p, sep, barriers()))
+    return EngineStatus::ok;
 
   const std::int32_t line = next_line_++;
   const std::size_t occupancy_mark = occupancy_.size();
