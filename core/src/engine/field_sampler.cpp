@@ -1,4 +1,5 @@
 #include "field_sampler.hpp"
+#include "floor_int.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,17 +36,16 @@ void FieldSampler::init(const HatchingShape& shape, const std::uint8_t* dead,
 }
 
 int FieldSampler::cell_col(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, cols_ - 1);
+  return std::clamp(floor_int((x - x0_) / cw_), 0, cols_ - 1);
 }
 int FieldSampler::cell_row(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, rows_ - 1);
+  return std::clamp(floor_int((y - y0_) / ch_), 0, rows_ - 1);
 }
 
 FieldSample FieldSampler::sample(Vec2 p) const {
   const double u = (p.x - x0_) / cw_ - 0.5, v = (p.y - y0_) / ch_ - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const double fx = u - fu, fy = v - fv;
-  const int i0 = static_cast<int>(fu), j0 = static_cast<int>(fv);
+  const int i0 = floor_int(u), j0 = floor_int(v);
+  const double fx = u - i0, fy = v - j0;
   int col[4], row[4];
   for (int k = 0; k < 4; ++k) {
     col[k] = std::clamp(i0 + (k & 1), 0, cols_ - 1);

@@ -1,4 +1,5 @@
 #include "mask_test.hpp"
+#include "floor_int.hpp"
 
 #include <cmath>
 
@@ -74,9 +75,8 @@ void MaskTest::build(const HatchingShape& shape) {
 
 bool MaskTest::inside(Vec2 p) const {
   if (edge_count_ == 0) return true;
-  const double fc = std::floor((p.x - x0_) / cell_), fr = std::floor((p.y - y0_) / cell_);
-  if (fc < 0 || fr < 0 || fc >= cols_ || fr >= rows_) return false;
-  const int c = static_cast<int>(fc), r = static_cast<int>(fr);
+  const int c = floor_int((p.x - x0_) / cell_), r = floor_int((p.y - y0_) / cell_);
+  if (c < 0 || r < 0 || c >= cols_ || r >= rows_) return false;
   bool in = centre_inside_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)] != 0;
   if (grid_.bin_empty(c, r)) return in;
   const Vec2 centre{x0_ + (c + 0.5) * cell_, y0_ + (r + 0.5) * cell_};

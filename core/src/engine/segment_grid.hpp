@@ -9,6 +9,7 @@
 
 #include "arena.hpp"
 #include "burin/core/geometry.hpp"
+#include "floor_int.hpp"
 
 namespace burin::engine {
 
@@ -71,8 +72,8 @@ class SegmentGrid {
   bool traverse(Vec2 p, Vec2 q, F&& f) const {
     const double ax = (p.x - x0_) / cw_, ay = (p.y - y0_) / ch_;
     const double bx = (q.x - x0_) / cw_, by = (q.y - y0_) / ch_;
-    int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
-    const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+    int ix = floor_int(ax), iy = floor_int(ay);
+    const int ex = floor_int(bx), ey = floor_int(by);
     if (ix == ex && iy == ey)  // most steps stay inside one cell
       return ix >= 0 && iy >= 0 && ix < cols_ && iy < rows_ && !bin_empty(ix, iy) && f(ix, iy);
     const double dx = bx - ax, dy = by - ay;

@@ -57,13 +57,13 @@ int Engine::self_gap(double spacing) const {
 
 EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.seeds_tried;
-  if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
   // Cheap rejection first: a seed too close for the smallest spacing is too close for its own.
   // Seeds come in runs along their parent, so a point that rejected one of the last few
   // usually rejects this one too without a grid search (the very answer at_least would give).
   const double min_sep = (1 - kEpsilon) * plan_.min_spacing;
+  if (data == nullptr && witnessed(p, Occupancy::at_least_radius(min_sep))) return EngineStatus::ok;
+  if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
   if (data == nullptr) {
-    if (witnessed(p, Occupancy::at_least_radius(min_sep))) return EngineStatus::ok;
     Vec2 w;
     if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
       witness_[witness_next_++ % kWitnesses] = w;
