@@ -42,7 +42,7 @@ int FieldSampler::cell_row(double y) const {
   return std::clamp(floor_int((y - y0_) / ch_), 0, rows_ - 1);
 }
 
-FieldSample FieldSampler::sample(Vec2 p) const {
+bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
   const double u = (p.x - x0_) / cw_ - 0.5, v = (p.y - y0_) / ch_ - 0.5;
   const int i0 = floor_int(u), j0 = floor_int(v);
   const double fx = u - i0, fy = v - j0;
@@ -51,10 +51,14 @@ FieldSample FieldSampler::sample(Vec2 p) const {
     col[k] = std::clamp(i0 + (k & 1), 0, cols_ - 1);
     row[k] = std::clamp(j0 + (k >> 1), 0, rows_ - 1);
   }
-  std::size_t idx[4];
+  std::size_t* idx = st.idx;
   for (int k = 0; k < 4; ++k)
     idx[k] = std::size_t(row[k]) * std::size_t(cols_) + std::size_t(col[k]);
-  double w[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+  double* w = st.w;
+  w[0] = (1 - fx) * (1 - fy);
+  w[1] = fx * (1 - fy);
+  w[2] = (1 - fx) * fy;
+  w[3] = fx * fy;
 
   bool ok[4] = {true, true, true, true};
   int valid = 4;
@@ -76,8 +80,7 @@ FieldSample FieldSampler::sample(Vec2 p) const {
     }
   }
 
-  FieldSample s;
-  if (valid == 0) return s;
+  if (valid == 0) return false;
   if (valid < 4) {
     int a = -1, b = -1;
     for (int k = 0; k < 4; ++k)
@@ -111,19 +114,41 @@ FieldSample FieldSampler::sample(Vec2 p) const {
       for (int k = 0; k < 4; ++k) w[k] /= sum;
     }
   }
+  return true;
+}
+
+bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
   double xx = 0, xy = 0, yy = 0;
   for (int k = 0; k < 4; ++k) {
-    if (w[k] == 0) continue;
-    s.width += w[k] * width_[idx[k]];
-    s.spacing += w[k] * spacing_[idx[k]];
-    const Tensor& t = dir_[idx[k]];
-    xx += w[k] * t.xx;
-    xy += w[k] * t.xy;
-    yy += w[k] * t.yy;
+    if (st.w[k] == 0) continue;
+    const Tensor& t = dir_[st.idx[k]];
+    xx += st.w[k] * t.xx;
+    xy += st.w[k] * t.xy;
+    yy += st.w[k] * t.yy;
+  }
+  return tensor_direction(xx, xy, yy, dir);
+}
+
+FieldSample FieldSampler::sample(Vec2 p) const {
+  FieldSample s;
+  Stencil st;
+  if (!stencil(p, st)) return s;
+  for (int k = 0; k < 4; ++k) {
+    if (st.w[k] == 0) continue;
+    s.width += st.w[k] * width_[st.idx[k]];
+    s.spacing += st.w[k] * spacing_[st.idx[k]];
   }
   s.valid = true;
-  s.dir_valid = tensor_direction(xx, xy, yy, s.dir);
+  s.dir_valid = direction(st, s.dir);
   return s;
 }
 
+FieldSample FieldSampler::sample_direction(Vec2 p) const {
+  FieldSample s;
+  Stencil st;
+  if (!stencil(p, st)) return s;
+  s.valid = true;
+  s.dir_valid = direction(st, s.dir);
+  return s;
+}
 }  // namespace burin::engine

@@ -25,6 +25,8 @@ class FieldSampler {
  public:
   void init(const HatchingShape& shape, const std::uint8_t* dead, const SegmentGrid* barriers);
   FieldSample sample(Vec2 p) const;
+  // The same without width and spacing (left 0), for midpoints where only the direction counts.
+  FieldSample sample_direction(Vec2 p) const;
   // Field cell containing p, clamped to the grid.
   int cell_col(double x) const;
   int cell_row(double y) const;
@@ -34,6 +36,12 @@ class FieldSampler {
   }
 
  private:
+  struct Stencil {  // the cells a sample blends and their weights (zero: not used)
+    std::size_t idx[4];
+    double w[4];
+  };
+  bool stencil(Vec2 p, Stencil& st) const;  // false: indeterminate
+  bool direction(const Stencil& st, Vec2& dir) const;
   const double* width_ = nullptr;
   const double* spacing_ = nullptr;
   const Tensor* dir_ = nullptr;

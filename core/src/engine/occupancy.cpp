@@ -126,50 +126,54 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
                            std::int32_t self_index, std::int32_t self_gap,
                            const SegmentGrid* barriers, Vec2* witness) const {
   const int pc = column_of(p.x), pr = row_of(p.y);
-  // k x k rings with k = min(2 l_max + 1, 2 ceil(dmax / w) + 1).
+  // k x k cells around p with k = min(2 l_max + 1, 2 ceil(dmax / w) + 1).
   const int rings = std::min(max_ring_, static_cast<int>(std::ceil(dmax * inv_w_)));
   const double dmin2 = dmin * dmin;
   double best2 = dmax * dmax;
   std::int32_t best = -1;
   const bool check_barriers = barriers != nullptr && !barriers->empty();
-  for (int ring = 0; ring <= rings; ++ring) {
-    const int r0 = pr - ring, r1 = pr + ring, c0 = pc - ring, c1 = pc + ring;
-    for (int r = std::max(r0, 0); r <= std::min(r1, rows_ - 1); ++r) {
-      const bool edge_row = r == r0 || r == r1;
-      const int cstep = edge_row ? 1 : std::max(1, c1 - c0);
-      // Rows and columns of cells this far from p cannot hold anything nearer than best.
-      const double ry = r < pr ? p.y - (y0_ + (r + 1) * w_) : r > pr ? (y0_ + r * w_) - p.y : 0;
-      if (ry > 0 && ry * ry >= best2) continue;
-      for (int c = c0; c <= c1; c += cstep) {
-        if (c < 0 || c >= cols_) continue;
-        const double rx = c < pc ? p.x - (x0_ + (c + 1) * w_) : c > pc ? (x0_ + c * w_) - p.x : 0;
-        if (rx > 0 && rx * rx + (ry > 0 ? ry * ry : 0) >= best2) continue;
-        for (std::int32_t k = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; k >= 0;
-             k = runs_[k].next) {
-          const OccupancyRun& run = runs_[k];
-          if (box_distance2(run, p) >= best2) continue;
-          const bool self = run.line == self_line;
-          if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
-            continue;  // all of it too close along our own streamline
-          for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
-            const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
-            const double d2 = dx * dx + dy * dy;
-            if (d2 >= best2) continue;
-            if (self && std::abs(index_[i] - self_index) < self_gap) continue;
-            if (check_barriers && barriers->blocked(p, points_[i])) continue;
-            if (d2 <= dmin2) {
-              if (witness != nullptr) *witness = points_[i];
-              return dmin;
-            }
-            best2 = d2;
-            best = i;
-          }
+  // Scans one cell; true when a point within dmin ends the search.
+  auto scan = [&](int c, int r) {
+    for (std::int32_t k = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; k >= 0;
+         k = runs_[k].next) {
+      const OccupancyRun& run = runs_[k];
+      if (box_distance2(run, p) >= best2) continue;
+      const bool self = run.line == self_line;
+      if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
+        continue;  // all of it too close along our own streamline
+      for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
+        const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= best2) continue;
+        if (self && std::abs(index_[i] - self_index) < self_gap) continue;
+        if (check_barriers && barriers->blocked(p, points_[i])) continue;
+        if (d2 <= dmin2) {
+          if (witness != nullptr) *witness = points_[i];
+          return true;
         }
+        best2 = d2;
+        best = i;
       }
     }
-    // Points in the next ring are at least ring * w away.
-    const double reach = ring * w_;
-    if (best2 <= reach * reach) break;
+    return false;
+  };
+  // p's own cell first: at_least's early answer is most often there.
+  if (scan(pc, pr)) return dmin;
+  const int c_lo = std::max(pc - rings, 0), c_hi = std::min(pc + rings, cols_ - 1);
+  const int r_lo = std::max(pr - rings, 0), r_hi = std::min(pr + rings, rows_ - 1);
+  // Distance from p to the cell's span along one axis (0 for p's own column or row).
+  auto gap = [this](double v, double origin, int i, int own) {
+    return i < own ? v - (origin + (i + 1) * w_) : i > own ? (origin + i * w_) - v : 0.0;
+  };
+  for (int r = r_lo; r <= r_hi; ++r) {
+    const double ry = gap(p.y, y0_, r, pr), ry2 = ry * ry;
+    if (ry2 >= best2) continue;
+    for (int c = c_lo; c <= c_hi; ++c) {
+      if (r == pr && c == pc) continue;
+      const double rx = gap(p.x, x0_, c, pc);
+      if (rx * rx + ry2 >= best2) continue;  // nothing in it can be nearer than best
+      if (scan(c, r)) return dmin;
+    }
   }
   if (best < 0) return dmax;  // exactly dmax: sqrt(dmax^2) may round below
   if (witness != nullptr) *witness = points_[best];

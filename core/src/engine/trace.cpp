@@ -129,7 +129,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     // Midpoint rule: direction at p + h/2 v(p), sign kept consistent with the last step.
     // A midpoint behind a barrier would sample the far side's field: use v(p) there.
     const Vec2 pmid = p + dir * (0.5 * h);
-    const FieldSample mid = sampler_.sample(pmid);
+    const FieldSample mid = sampler_.sample_direction(pmid);
     Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
     if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
