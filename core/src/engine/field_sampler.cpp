@@ -31,6 +31,9 @@ void FieldSampler::init(const HatchingShape& shape, const std::uint8_t* dead,
   y0_ = shape.bbox.y0;
   cw_ = shape.cell_w();
   ch_ = shape.cell_h();
+  inv_cw_ = 1 / cw_;
+  inv_ch_ = 1 / ch_;
+  cached_ = false;
   cols_ = shape.cols;
   rows_ = shape.rows;
 }
@@ -43,7 +46,7 @@ int FieldSampler::cell_row(double y) const {
 }
 
 bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
-  const double u = (p.x - x0_) / cw_ - 0.5, v = (p.y - y0_) / ch_ - 0.5;
+  const double u = (p.x - x0_) * inv_cw_ - 0.5, v = (p.y - y0_) * inv_ch_ - 0.5;
   const int i0 = floor_int(u), j0 = floor_int(v);
   const double fx = u - i0, fy = v - j0;
   int col[4], row[4];
@@ -118,6 +121,25 @@ bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
 }
 
 bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
+  // Where every blended cell holds the same tensor (a constant region) the blend is that
+  // tensor up to rounding, so its eigenvector is computed once and reused.
+  const Tensor* first = nullptr;
+  bool uniform = true;
+  for (int k = 0; k < 4; ++k) {
+    if (st.w[k] == 0) continue;
+    const Tensor& t = dir_[st.idx[k]];
+    if (first == nullptr) first = &t;
+    uniform = uniform && t == *first;
+  }
+  if (uniform && first != nullptr) {
+    if (!(cached_ && *first == cached_tensor_)) {
+      cached_tensor_ = *first;
+      cached_dir_valid_ = tensor_direction(first->xx, first->xy, first->yy, cached_dir_);
+      cached_ = true;
+    }
+    dir = cached_dir_;
+    return cached_dir_valid_;
+  }
   double xx = 0, xy = 0, yy = 0;
   for (int k = 0; k < 4; ++k) {
     if (st.w[k] == 0) continue;

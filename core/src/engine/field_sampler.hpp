@@ -47,7 +47,11 @@ class FieldSampler {
   const Tensor* dir_ = nullptr;
   const std::uint8_t* dead_ = nullptr;
   const SegmentGrid* barriers_ = nullptr;
-  double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1;
+  double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1, inv_cw_ = 1, inv_ch_ = 1;
+  // The last uniform tensor and its direction (see direction()); a cache, hence mutable.
+  mutable Tensor cached_tensor_;
+  mutable Vec2 cached_dir_;
+  mutable bool cached_ = false, cached_dir_valid_ = false;
   int cols_ = 0, rows_ = 0;
 };
 
