@@ -141,6 +141,26 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
       const bool self = run.line == self_line;
       if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
         continue;  // all of it too close along our own streamline
+      if (!self && !check_barriers) {
+        // Every point counts: a branch-free minimum (conditional moves, no mispredictions).
+        double m = best2;
+        std::int32_t mi = -1;
+        for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
+          const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
+          const double d2 = dx * dx + dy * dy;
+          const bool nearer = d2 < m;
+          m = nearer ? d2 : m;
+          mi = nearer ? i : mi;
+        }
+        if (mi < 0) continue;
+        if (m <= dmin2) {
+          if (witness != nullptr) *witness = points_[mi];
+          return true;
+        }
+        best2 = m;
+        best = mi;
+        continue;
+      }
       for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
         const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
         const double d2 = dx * dx + dy * dy;
