@@ -6,26 +6,9 @@
 namespace burin::engine {
 
 namespace {
-// Shorter runs have tighter boxes (more skipped) but cost more list steps; 16 points at the
-// usual step of a tenth of the spacing is about one cell across.
-constexpr std::int32_t kMaxRunPoints = 16;
-
-// One float step (or more) below / above v: the box only has to contain its points.
-float round_down(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? f - (std::fabs(f) * 0x1p-22f + 0x1p-126f) : f;
-}
-float round_up(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) < v ? f + (std::fabs(f) * 0x1p-22f + 0x1p-126f) : f;
-}
-
-// Squared distance from p to the box, a lower bound for every point in the run.
-double box_distance2(const OccupancyRun& r, Vec2 p) {
-  const double ex = std::max({double(r.x0) - p.x, p.x - double(r.x1), 0.0});
-  const double ey = std::max({double(r.y0) - p.y, p.y - double(r.y1), 0.0});
-  return ex * ex + ey * ey;
-}
+// Long runs mean fewer list steps; a cap keeps the whole-run test for our own streamline
+// (positions within self_gap) effective where a streamline lingers in one cell.
+constexpr std::int32_t kMaxRunPoints = 32;
 }  // namespace
 
 double Occupancy::cell_size(double width, double height, double min_spacing) {
@@ -79,26 +62,13 @@ bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
   if (h >= 0 && runs_[h].line == line && runs_[h].first + runs_[h].count == slot &&
       runs_[h].count < kMaxRunPoints) {
     OccupancyRun& r = runs_[h];
-    r.x0 = std::min(r.x0, round_down(p.x));
-    r.y0 = std::min(r.y0, round_down(p.y));
-    r.x1 = std::max(r.x1, round_up(p.x));
-    r.y1 = std::max(r.y1, round_up(p.y));
     r.index_lo = std::min(r.index_lo, index);
     r.index_hi = std::max(r.index_hi, index);
     ++r.count;
   } else {
     // Never fuller than the point pool, whose check came first.
     const auto run = static_cast<std::int32_t>(runs_used_++);
-    runs_[run] = {round_down(p.x),
-                  round_down(p.y),
-                  round_up(p.x),
-                  round_up(p.y),
-                  slot,
-                  1,
-                  h,
-                  line,
-                  index,
-                  index};
+    runs_[run] = {slot, 1, h, line, index, index};
     head_[cell] = run;
   }
   points_[used_] = p;
@@ -137,7 +107,6 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
     for (std::int32_t k = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; k >= 0;
          k = runs_[k].next) {
       const OccupancyRun& run = runs_[k];
-      if (box_distance2(run, p) >= best2) continue;
       const bool self = run.line == self_line;
       if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
         continue;  // all of it too close along our own streamline

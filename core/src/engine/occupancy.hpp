@@ -1,8 +1,9 @@
 // The occupancy grid (paper 6.2): points of finished streamlines binned in square cells.
-// Consecutive points of one streamline inside one cell form a run, stored contiguously with a
-// conservative bounding box and range of streamline positions, so a distance query skips whole
-// runs that are too far away or too close along its own streamline, and scans the rest as a
-// flat array instead of chasing one link per point. Each cell holds a singly linked list of
+// Consecutive points of one streamline inside one cell form a run, stored contiguously with the
+// range of streamline positions it covers, so a distance query skips whole runs too close along
+// its own streamline and scans the rest as a flat array, branch-free, instead of chasing one
+// link per point. (Bounding boxes per run were tried: their unpredictable test cost more than
+// the points it saved.) Each cell holds a singly linked list of
 // runs, all in fixed pools. The streamline in progress is inserted as it grows (so it can
 // avoid itself when it loops); a rejected streamline is rolled back, which is cheap because
 // its points and runs are the newest in the pools and at the head of every list they joined.
@@ -19,7 +20,6 @@ namespace burin::engine {
 constexpr double kEpsilon = 0.001;  // paper 6.2.2
 
 struct OccupancyRun {
-  float x0, y0, x1, y1;   // mm, bounding box of the run's points, rounded outward
   std::int32_t first;     // pool slot of the first point; the run is [first, first + count)
   std::int32_t count;     // points
   std::int32_t next;      // next run in the same cell, -1 ends the list
