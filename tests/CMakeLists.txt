@@ -20,6 +20,8 @@ function(burin_test_suite name dir)
 endfunction()
 
 burin_test_suite(core core burin::core nlohmann_json::nlohmann_json)
+# White-box tests of engine internals (tests/core/test_engine_occupancy.cpp).
+target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 burin_test_suite(gcode gcode burin::gcode burin::core)
 burin_test_suite(sim sim burin::sim burin::gcode burin::core)
 burin_test_suite(plotter plotter burin::plotter burin::sim burin::gcode burin::core util)

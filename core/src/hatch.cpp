@@ -3,9 +3,9 @@
 #include "burin/core/hatch.hpp"
 
 #include <chrono>
-#include <memory>
 #include <stdexcept>
 
+#include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
 
 namespace burin {
@@ -46,9 +46,9 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
       throw std::runtime_error(shape_label(shape, i) + ": the engine would need " +
                                std::to_string(bytes >> 20) +
                                " MiB, over the 2048 MiB limit; use a larger step or spacing");
-    const std::unique_ptr<std::byte[]> arena(new std::byte[bytes]);
+    const ArenaBuffer arena(bytes);
     MarkSink sink{&collect, &marks};
-    const EngineRun run = run_engine(shape, eo, arena.get(), bytes, sink);
+    const EngineRun run = run_engine(shape, eo, arena.data(), bytes, sink);
     if (run.status != EngineStatus::ok)
       throw std::runtime_error(shape_label(shape, i) + ": " + describe(run.status));
     total.marks += run.marks;

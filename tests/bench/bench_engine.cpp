@@ -6,9 +6,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
+#include <cstring>
 #include <vector>
 
+#include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
 #include "burin/core/scene_io.hpp"
 
@@ -49,9 +50,13 @@ HatchingShape big_square(bool vortex) {
   return s;
 }
 
-void run_shapes(benchmark::State& state, const std::vector<HatchingShape>& shapes,
-                Seeding seeding) {
-  std::vector<std::unique_ptr<std::byte[]>> arenas;
+// Arenas are allocated outside the timed loop. `warm`: touched once before it, as a long-lived
+// process reserving its memory at configuration would; otherwise each iteration gets a fresh,
+// untouched arena, so the kernel's first-touch page faults are part of the time (a one-shot CLI
+// run pays them).
+void run_shapes(benchmark::State& state, const std::vector<HatchingShape>& shapes, Seeding seeding,
+                bool warm = true) {
+  std::vector<ArenaBuffer> arenas(shapes.size());
   std::vector<std::size_t> sizes;
   std::vector<EngineOptions> options;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
@@ -60,27 +65,40 @@ void run_shapes(benchmark::State& state, const std::vector<HatchingShape>& shape
     o.shape_index = static_cast<int>(i);
     options.push_back(o);
     sizes.push_back(engine_bytes_needed(shapes[i], o));
-    arenas.emplace_back(new std::byte[sizes.back()]);
+    arenas[i] = ArenaBuffer(sizes.back());
+    if (warm) std::memset(arenas[i].data(), 0, sizes.back());
   }
   Tally t;
   for (auto _ : state) {
+    if (!warm) {
+      state.PauseTiming();
+      for (std::size_t i = 0; i < shapes.size(); ++i) arenas[i] = ArenaBuffer(sizes[i]);
+      state.ResumeTiming();
+    }
     t = {};
     for (std::size_t i = 0; i < shapes.size(); ++i) {
       const EngineRun run =
-          run_engine(shapes[i], options[i], arenas[i].get(), sizes[i], MarkSink{&tally, &t});
+          run_engine(shapes[i], options[i], arenas[i].data(), sizes[i], MarkSink{&tally, &t});
       if (run.status != EngineStatus::ok) state.SkipWithError(describe(run.status));
     }
     benchmark::DoNotOptimize(t);
   }
   state.counters["marks"] = double(t.marks);
   state.counters["points"] = double(t.points);
+  // Google Benchmark prints this inverted rate with an "s" suffix: read it as microseconds.
   state.counters["us_per_point"] =
       benchmark::Counter(double(t.points) * double(state.iterations()) * 1e-6,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  std::size_t arena_bytes = 0;
+  for (std::size_t n : sizes) arena_bytes += n;
+  state.counters["arena_MB"] = double(arena_bytes) * 1e-6;
 }
 
 void BM_Square1000Diagonal(benchmark::State& state) {
   run_shapes(state, {big_square(false)}, Seeding::neighbour);
+}
+void BM_Square1000DiagonalColdArena(benchmark::State& state) {
+  run_shapes(state, {big_square(false)}, Seeding::neighbour, false);
 }
 void BM_Square1000Vortex(benchmark::State& state) {
   run_shapes(state, {big_square(true)}, Seeding::neighbour);
@@ -94,6 +112,7 @@ void BM_IllustrationA3(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Square1000Diagonal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Square1000DiagonalColdArena)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Square1000Vortex)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Square1000DiagonalGridSeeding)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IllustrationA3)->Unit(benchmark::kMillisecond);
