@@ -223,24 +223,24 @@ def illustration_a3():
         return lambda bb, res: tensor_grid(
             bb, res, lambda x, y: deg(base + amp * math.sin(x / sx) * math.cos(y / sy)))
 
-    add("sky", [rect(10, 10, 287, 150)], 1.2, 0.25, wavy(5, 60, 6, 5), res=[80, 40])
-    add("sun", [circle(220, 70, 38, n=90)], 1.8, 0.25,
+    add("sky", [rect(10, 10, 287, 150)], 1.08, 0.25, wavy(5, 60, 6, 5), res=[80, 40])
+    add("sun", [circle(220, 70, 38, n=90)], 1.62, 0.25,
         lambda bb, res: tensor_grid(bb, res, lambda x, y: (-(y - 70), x - 220)), res=[24, 24])
     add("hill-far", [[[10, 150], [80, 110], [160, 135], [230, 100], [287, 125], [287, 230], [10, 230]]],
-        1.2, 0.3, wavy(-12, 60, 5, 5), res=[80, 36])
+        1.08, 0.3, wavy(-12, 60, 5, 5), res=[80, 36])
     add("hill-near",
         [[[10, 230], [70, 190], [150, 215], [220, 180], [287, 200], [287, 330], [10, 330]]],
-        lambda bb, res: scalar_grid(bb, res, lambda x, y: 1.6 + 2.0 * (y - bb[1]) / (bb[3] - bb[1])),
+        lambda bb, res: scalar_grid(bb, res, lambda x, y: 1.44 + 1.8 * (y - bb[1]) / (bb[3] - bb[1])),
         lambda bb, res: scalar_grid(bb, res, lambda x, y: 0.5 - 0.3 * (y - bb[1]) / (bb[3] - bb[1])),
         wavy(15, 60, 5, 5),
         barriers=[[[60, 330], [120, 260], [200, 240]]], res=[80, 40])
-    add("lake", [circle(120, 370, 70, n=120, squash=0.45)], 1.6, 0.25, 0)
-    add("tree", [blob(60, 300, 32, lobes=5, wobble=0.2)], 1.5, 0.3,
+    add("lake", [circle(120, 370, 70, n=120, squash=0.45)], 1.44, 0.25, 0)
+    add("tree", [blob(60, 300, 32, lobes=5, wobble=0.2)], 1.35, 0.3,
         lambda bb, res: tensor_grid(bb, res, lambda x, y: (x - 60, y - 300 + 0.01)), res=[20, 20])
-    add("rock", [[[200, 345], [240, 320], [280, 340], [285, 400], [205, 405]]], 1.7, 0.45, 60,
+    add("rock", [[[200, 345], [240, 320], [280, 340], [285, 400], [205, 405]]], 1.53, 0.45, 60,
         barriers=[[[240, 320], [245, 405]]])
     add("ground", [rect(10, 330, 287, 410), circle(120, 370, 70, n=120, squash=0.45)],
-        1.0, 0.25, wavy(90, 60, 4, 4), res=[90, 24])
+        0.9, 0.25, wavy(90, 60, 4, 4), res=[90, 24])
     write("illustration-a3.json", (297, 420), shapes)
 
 

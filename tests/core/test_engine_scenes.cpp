@@ -106,5 +106,18 @@ TEST(ExampleScenes, NeighbourSeedingIsMoreEvenThanGridOnFig33) {
   }
 }
 
+// Issue 2's benchmark scene is "about 3,500 marks over eight shapes on A3" (the scale of the
+// paper's Table 1, 3,425 marks): the scene file keeps that size.
+TEST(ExampleScenes, IllustrationA3IsAboutThirtyFiveHundredMarksOverEightShapesOnA3) {
+  const Scene scene = load_scene(scene_path("illustration-a3.json"));
+  EXPECT_EQ(scene.shapes.size(), 8u);
+  EXPECT_EQ(scene.canvas_width, 297);
+  EXPECT_EQ(scene.canvas_height, 420);
+  const std::size_t marks = hatch_scene(scene, {}).size();
+  std::printf("illustration-a3.json: %zu marks\n", marks);
+  EXPECT_GE(marks, 3300u);
+  EXPECT_LE(marks, 3700u);
+}
+
 }  // namespace
 }  // namespace burin::test
