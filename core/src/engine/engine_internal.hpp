@@ -124,7 +124,9 @@ class Engine {
   // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
   // points newer than a rejection are ever rolled back).
   static constexpr std::size_t kWitnesses = 4;
-  Vec2 witness_[kWitnesses];
+  static constexpr double kNowhere = 1e150;  // an empty slot: far from everything, squares finite
+  Vec2 witness_[kWitnesses] = {
+      {kNowhere, kNowhere}, {kNowhere, kNowhere}, {kNowhere, kNowhere}, {kNowhere, kNowhere}};
   std::size_t witness_next_ = 0;
   std::int32_t next_line_ = 0;
 };

@@ -38,14 +38,18 @@ constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length t
 }  // namespace
 
 bool Engine::witnessed(Vec2 p, double radius) const {
-  const std::size_t n = std::min<std::size_t>(witness_next_, kWitnesses);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 w = witness_[i];
-    const double dx = w.x - p.x, dy = w.y - p.y;
-    if (dx * dx + dy * dy <= radius * radius &&
-        (barriers() == nullptr || !barriers()->blocked(p, w)))
-      return true;
+  // All slots at once, branch-free: most seeds are tested against all of them anyway.
+  const double r2 = radius * radius;
+  bool near[kWitnesses];
+  bool any = false;
+  for (std::size_t k = 0; k < kWitnesses; ++k) {
+    const double dx = witness_[k].x - p.x, dy = witness_[k].y - p.y;
+    near[k] = dx * dx + dy * dy <= r2;
+    any = any || near[k];
   }
+  if (!any || barriers() == nullptr) return any;
+  for (std::size_t k = 0; k < kWitnesses; ++k)
+    if (near[k] && !barriers()->blocked(p, witness_[k])) return true;
   return false;
 }
 
