@@ -151,26 +151,19 @@ bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
   return tensor_direction(xx, xy, yy, dir);
 }
 
-FieldSample FieldSampler::sample(Vec2 p) const {
+FieldSample FieldSampler::blend(Vec2 p, bool scalars, bool dir) const {
   FieldSample s;
   Stencil st;
   if (!stencil(p, st)) return s;
-  for (int k = 0; k < 4; ++k) {
-    if (st.w[k] == 0) continue;
-    s.width += st.w[k] * width_[st.idx[k]];
-    s.spacing += st.w[k] * spacing_[st.idx[k]];
-  }
+  if (scalars)
+    for (int k = 0; k < 4; ++k) {
+      if (st.w[k] == 0) continue;
+      s.width += st.w[k] * width_[st.idx[k]];
+      s.spacing += st.w[k] * spacing_[st.idx[k]];
+    }
   s.valid = true;
-  s.dir_valid = direction(st, s.dir);
+  if (dir) s.dir_valid = direction(st, s.dir);
   return s;
 }
 
-FieldSample FieldSampler::sample_direction(Vec2 p) const {
-  FieldSample s;
-  Stencil st;
-  if (!stencil(p, st)) return s;
-  s.valid = true;
-  s.dir_valid = direction(st, s.dir);
-  return s;
-}
 }  // namespace burin::engine

@@ -24,9 +24,11 @@ bool tensor_direction(double xx, double xy, double yy, Vec2& dir);
 class FieldSampler {
  public:
   void init(const HatchingShape& shape, const std::uint8_t* dead, const SegmentGrid* barriers);
-  FieldSample sample(Vec2 p) const;
+  FieldSample sample(Vec2 p) const { return blend(p, true, true); }
   // The same without width and spacing (left 0), for midpoints where only the direction counts.
-  FieldSample sample_direction(Vec2 p) const;
+  FieldSample sample_direction(Vec2 p) const { return blend(p, false, true); }
+  // The same without the direction (dir_valid false), where only the spacing counts.
+  FieldSample sample_scalars(Vec2 p) const { return blend(p, true, false); }
   // Field cell containing p, clamped to the grid.
   int cell_col(double x) const;
   int cell_row(double y) const;
@@ -41,6 +43,7 @@ class FieldSampler {
     double w[4];
   };
   bool stencil(Vec2 p, Stencil& st) const;  // false: indeterminate
+  FieldSample blend(Vec2 p, bool scalars, bool dir) const;
   bool direction(const Stencil& st, Vec2& dir) const;
   const double* width_ = nullptr;
   const double* spacing_ = nullptr;

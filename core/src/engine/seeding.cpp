@@ -132,7 +132,7 @@ EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
       double d = spacing_[i];
       if (!plan_.constant_spacing)
         for (int round = 0; round < 2; ++round) {
-          const FieldSample s = sampler_.sample(p + n * (side * d));
+          const FieldSample s = sampler_.sample_scalars(p + n * (side * d));
           if (s.valid) d = s.spacing;
         }
       const Vec2 c = p + n * (side * d);
