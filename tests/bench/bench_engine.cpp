@@ -1,6 +1,7 @@
-// Streamline engine speed (issue 2, section 7). Counters: marks, points, us_per_point; the
-// time per iteration is the generation alone (arenas are allocated once, outside the loop).
-//   1000 x 1000 mm square, spacing 5 mm, step 0.5 mm: constant diagonal field, and a vortex
+// Streamline engine speed (issue 2, section 7). Counters: marks, points, us_per_point, arena_MB;
+// the time per iteration is the generation alone (arenas are allocated outside the loop).
+//   1000 x 1000 mm square, spacing 5 mm, step 0.5 mm: constant diagonal field (also with a
+//   fresh, untouched arena per iteration, and with grid seeding), and a vortex
 //   the A3 illustration scene configs/scenes/illustration-a3.json (~3,500 marks, 8 shapes)
 // Targets (Release, 2 cores): A3 scene < 100 ms; 1000 x 1000 square < 200 ms.
 #include <benchmark/benchmark.h>
