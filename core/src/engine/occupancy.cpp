@@ -157,10 +157,16 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
   for (int r = r_lo; r <= r_hi; ++r) {
     const double ry = gap(p.y, y0_, r, pr), ry2 = ry * ry;
     if (ry2 >= best2) continue;
-    for (int c = c_lo; c <= c_hi; ++c) {
-      if (r == pr && c == pc) continue;
+    // Outward from p's column: once a cell is beyond best, so is every cell past it.
+    if (r != pr && scan(pc, r)) return dmin;
+    for (int c = pc - 1; c >= c_lo; --c) {
       const double rx = gap(p.x, x0_, c, pc);
-      if (rx * rx + ry2 >= best2) continue;  // nothing in it can be nearer than best
+      if (rx * rx + ry2 >= best2) break;
+      if (scan(c, r)) return dmin;
+    }
+    for (int c = pc + 1; c <= c_hi; ++c) {
+      const double rx = gap(p.x, x0_, c, pc);
+      if (rx * rx + ry2 >= best2) break;
       if (scan(c, r)) return dmin;
     }
   }
