@@ -3,6 +3,7 @@
 #include "burin/core/hatch.hpp"
 
 #include <chrono>
+#include <new>
 #include <stdexcept>
 
 #include "burin/core/arena_buffer.hpp"
@@ -46,7 +47,13 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
       throw std::runtime_error(shape_label(shape, i) + ": the engine would need " +
                                std::to_string(bytes >> 20) +
                                " MiB, over the 2048 MiB limit; use a larger step or spacing");
-    const ArenaBuffer arena(bytes);
+    ArenaBuffer arena;
+    try {
+      arena = ArenaBuffer(bytes);
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error(shape_label(shape, i) + ": could not reserve " +
+                               std::to_string(bytes >> 20) + " MiB for the engine");
+    }
     MarkSink sink{&collect, &marks};
     const EngineRun run = run_engine(shape, eo, arena.data(), bytes, sink);
     if (run.status != EngineStatus::ok)
