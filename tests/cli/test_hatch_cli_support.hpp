@@ -22,12 +22,13 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// Runs `burin ARGS` through the shell with stdout and stderr captured into temporary files.
-inline CliRun run_burin(const std::string& args) {
+// Runs `burin ARGS` through the shell with stdout and stderr captured into temporary files;
+// `shell_prefix` runs first in the same shell (e.g. "ulimit -v N;").
+inline CliRun run_burin(const std::string& args, const std::string& shell_prefix = "") {
   static int counter = 0;
   const std::string base =
       "/tmp/burin-hatch-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const std::string cmd = std::string("'") + BURIN_EXE + "' " + args + " >" + base + ".out 2>" +
+  const std::string cmd = shell_prefix + "'" + BURIN_EXE + "' " + args + " >" + base + ".out 2>" +
                           base + ".err </dev/null";
   const int status = std::system(cmd.c_str());
   CliRun r;
