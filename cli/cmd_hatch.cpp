@@ -1,4 +1,6 @@
 // burin hatch SCENE -o marks.json|marks.svg: the streamline engine on a whole scene.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -70,9 +72,15 @@ void run_hatch(const HatchArgs& args) {
     else
       write_marks_json(out, marks);
   });
-  if (args.stats)
-    std::printf("marks: %zu\npoints: %zu\narena bytes: %zu (largest shape)\ntime: %.1f ms\n",
-                total.marks, total.points, total.arena_bytes, total.milliseconds);
+  if (args.stats) {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);  // ru_maxrss: KiB on Linux
+    std::printf(
+        "marks: %zu\npoints: %zu\narena bytes: %zu (largest shape)\ntime: %.1f ms\n"
+        "peak memory: %.1f MiB resident (whole process, marks and output included)\n",
+        total.marks, total.points, total.arena_bytes, total.milliseconds,
+        double(usage.ru_maxrss) / 1024.0);
+  }
 }
 
 }  // namespace
@@ -95,7 +103,8 @@ void add_hatch_command(CLI::App& app) {
                   "integration step in mm for every shape (default: each shape's \"step\", "
                   "else its smallest spacing)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--stats", args->stats, "print marks, points, arena bytes and time");
+  cmd->add_flag("--stats", args->stats,
+                "print marks, points, arena bytes, time and peak resident memory");
   cmd->add_flag("--show-mask", args->show_mask, "SVG output: also draw mask and barrier outlines");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress output");
   cmd->footer(

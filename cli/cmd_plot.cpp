@@ -209,6 +209,7 @@ void run_plot(const PlotArgs& a) {
   if (a.on_error != "stop" && a.on_error != "continue")
     throw InputError("", "--on-error", "expected stop or continue, got \"" + a.on_error + "\"");
   const MachineProfile machine = load_machine_profile(a.machine);
+  if (!a.paper.empty()) machine.paper(a.paper);  // unknown paper: fail before any work
   const Plan plan = plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, a.quiet);
   const std::vector<OutputLine> written = machine.dialect == Dialect::hpgl
                                               ? write_hpgl(plan, machine, a.paper)

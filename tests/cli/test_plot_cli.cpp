@@ -106,6 +106,16 @@ TEST_F(PlotCli, BadProtocolIsAUsageMessage) {
   EXPECT_TRUE(has(r.err, "counting or simple")) << r.err;
 }
 
+// An unknown paper is refused before the scene is hatched or planned (no progress output) and
+// leaves no preview behind.
+TEST_F(PlotCli, UnknownPaperIsRefusedBeforeAnyWork) {
+  const Result r = burin("plot " + kScene + " --paper A0 --preview " + file("p.png"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("paper \"A0\": unknown paper size"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("marks"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file("p.png")));
+}
+
 TEST_F(PlotCli, MissingDeviceIsALinkFailureNamingIt) {
   const Result r = burin("plot " + kScene + " -q --port /dev/ttyUSB-burin-none");
   EXPECT_EQ(r.code, 3);
