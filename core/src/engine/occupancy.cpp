@@ -79,8 +79,8 @@ bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
 
 void Occupancy::roll_back_to(std::size_t size) {
   // The newest point is the last of its cell's head run, and a run emptied this way is the
-  // newest run: both pools shrink like stacks. Boxes and position ranges stay as they were,
-  // which only makes them looser.
+  // newest run: both pools shrink like stacks. Position ranges stay as they were, which only
+  // makes them looser.
   while (used_ > size) {
     --used_;
     const std::size_t cell = cell_of(points_[used_].x, points_[used_].y);
