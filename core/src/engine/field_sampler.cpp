@@ -39,10 +39,10 @@ void FieldSampler::init(const HatchingShape& shape, const std::uint8_t* dead,
 }
 
 int FieldSampler::cell_col(double x) const {
-  return std::clamp(floor_int((x - x0_) / cw_), 0, cols_ - 1);
+  return cell_index((x - x0_) / cw_, cols_);
 }
 int FieldSampler::cell_row(double y) const {
-  return std::clamp(floor_int((y - y0_) / ch_), 0, rows_ - 1);
+  return cell_index((y - y0_) / ch_, rows_);
 }
 
 bool FieldSampler::stencil(Vec2 p, Stencil& st) const {

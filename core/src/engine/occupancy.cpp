@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floor_int.hpp"
+
 namespace burin::engine {
 
 namespace {
@@ -42,12 +44,11 @@ void Occupancy::clear() {
   used_ = runs_used_ = 0;
 }
 
-// Clamping before the conversion makes floor() unnecessary and keeps far-away points defined.
 int Occupancy::column_of(double x) const {
-  return static_cast<int>(std::clamp((x - x0_) * inv_w_, 0.0, double(cols_ - 1)));
+  return cell_index((x - x0_) * inv_w_, cols_);
 }
 int Occupancy::row_of(double y) const {
-  return static_cast<int>(std::clamp((y - y0_) * inv_w_, 0.0, double(rows_ - 1)));
+  return cell_index((y - y0_) * inv_w_, rows_);
 }
 std::size_t Occupancy::cell_of(double x, double y) const {
   return std::size_t(row_of(y)) * std::size_t(cols_) + std::size_t(column_of(x));
