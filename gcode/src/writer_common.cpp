@@ -6,17 +6,14 @@
 #include <ostream>
 
 #include "burin/core/atomic_file.hpp"
+#include "burin/core/text_table.hpp"
 #include "burin/gcode/machine_map.hpp"
 #include "burin/gcode/writers.hpp"
 
 namespace burin {
 namespace {
 
-struct StatusRow {
-  WriterStatus status;
-  const char* description;
-};
-constexpr StatusRow kStatusTable[] = {
+constexpr TextRow<WriterStatus> kStatusTable[] = {
     {WriterStatus::ok, "ok"},
     {WriterStatus::outside_paper, "the plot does not fit on the paper"},
     {WriterStatus::outside_travel, "the plot exceeds the machine's travel"},
@@ -47,9 +44,7 @@ double excess(double lo, double hi, double min, double max) {
 }  // namespace
 
 const char* writer_status_description(WriterStatus status) {
-  for (const StatusRow& row : kStatusTable)
-    if (row.status == status) return row.description;
-  return "unknown writer status";
+  return text_of(kStatusTable, status, "unknown writer status");
 }
 
 std::string format_number(double value, int decimals) {

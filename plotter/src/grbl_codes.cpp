@@ -1,13 +1,11 @@
 #include "burin/plotter/grbl_codes.hpp"
 
+#include "text_table.hpp"
+
 namespace burin::grbl {
 
 namespace {
-struct Entry {
-  int code;
-  const char* text;
-};
-constexpr Entry kErrors[] = {
+constexpr plotter::TextRow<int> kErrors[] = {
     {1, "G-code words consist of a letter and a value. Letter was not found."},
     {2, "Numeric value format is not valid or missing an expected value."},
     {3, "Grbl '$' system command was not recognized or supported."},
@@ -47,7 +45,7 @@ constexpr Entry kErrors[] = {
      "than its configured axis."},
     {38, "Tool number greater than max supported value."},
 };
-constexpr Entry kAlarms[] = {
+constexpr plotter::TextRow<int> kAlarms[] = {
     {1, "Hard limit triggered. Machine position is likely lost due to sudden and immediate halt."},
     {2, "G-code motion target exceeds machine travel. Machine position safely retained."},
     {3, "Reset while in motion. Grbl cannot guarantee position. Lost steps are likely."},
@@ -59,19 +57,13 @@ constexpr Entry kAlarms[] = {
     {9, "Homing fail. Could not find limit switch within search distance."},
 };
 
-template <std::size_t N>
-const char* lookup(const Entry (&table)[N], int code, const char* fallback) {
-  for (const Entry& e : table)
-    if (e.code == code) return e.text;
-  return fallback;
-}
 }  // namespace
 
 const char* error_description(int code) {
-  return lookup(kErrors, code, "unknown error");
+  return plotter::text_of(kErrors, code, "unknown error");
 }
 const char* alarm_description(int code) {
-  return lookup(kAlarms, code, "unknown alarm");
+  return plotter::text_of(kAlarms, code, "unknown alarm");
 }
 
 }  // namespace burin::grbl

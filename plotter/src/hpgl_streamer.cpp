@@ -7,6 +7,7 @@
 
 #include "reply_reader.hpp"
 #include "session_base.hpp"
+#include "text_table.hpp"
 
 namespace burin::plotter {
 
@@ -249,13 +250,9 @@ class HpglSession : detail::SessionBase {
   bool accounting_ = true, paused_ = false;
 };
 
-struct ErrorText {
-  int code;
-  const char* text;
-};
 // HP 7475A Interfacing and Programming Manual: ESC.E (output extended error) reports the
 // I/O errors 10-16; plotters that fold the HP-GL error (OE, 1-6) into it use the low numbers.
-constexpr ErrorText kIoErrors[] = {
+constexpr TextRow<int> kIoErrors[] = {
     {0, "no error"},
     {1, "HP-GL instruction not recognised"},
     {2, "wrong number of parameters"},
@@ -276,9 +273,7 @@ constexpr ErrorText kIoErrors[] = {
 }  // namespace
 
 const char* hpgl_io_error_description(int code) {
-  for (const ErrorText& e : kIoErrors)
-    if (e.code == code) return e.text;
-  return "unknown I/O error";
+  return text_of(kIoErrors, code, "unknown I/O error");
 }
 
 StreamReport stream_hpgl(Port& port, const std::vector<StreamLine>& lines,

@@ -9,15 +9,12 @@
 
 #include "fd_port.hpp"
 #include "port_backends.hpp"
+#include "text_table.hpp"
 
 namespace burin::plotter {
 
 namespace {
-struct StatusText {
-  PortStatus status;
-  const char* text;
-};
-constexpr StatusText kPortStatusTexts[] = {
+constexpr TextRow<PortStatus> kPortStatusTexts[] = {
     {PortStatus::ok, "ok"},
     {PortStatus::timeout, "timed out"},
     {PortStatus::disconnected, "device disconnected (unplugged or far end closed)"},
@@ -32,9 +29,7 @@ constexpr StatusText kPortStatusTexts[] = {
 }  // namespace
 
 const char* port_status_description(PortStatus status) {
-  for (const StatusText& s : kPortStatusTexts)
-    if (s.status == status) return s.text;
-  return "unknown port status";
+  return text_of(kPortStatusTexts, status, "unknown port status");
 }
 
 const char* port_backend_name(PortBackend backend) {

@@ -1,13 +1,11 @@
 #include "burin/plotter/stream.hpp"
 
+#include "text_table.hpp"
+
 namespace burin::plotter {
 
 namespace {
-struct StatusText {
-  StreamStatus status;
-  const char* text;
-};
-constexpr StatusText kTexts[] = {
+constexpr TextRow<StreamStatus> kTexts[] = {
     {StreamStatus::ok, "job complete"},
     {StreamStatus::device_error, "the device rejected a line"},
     {StreamStatus::alarm, "the device raised an alarm and stopped"},
@@ -22,9 +20,7 @@ constexpr StatusText kTexts[] = {
 }  // namespace
 
 const char* stream_status_description(StreamStatus status) {
-  for (const StatusText& t : kTexts)
-    if (t.status == status) return t.text;
-  return "unknown stream status";
+  return text_of(kTexts, status, "unknown stream status");
 }
 
 }  // namespace burin::plotter

@@ -9,15 +9,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "burin/core/text_table.hpp"
+
 namespace burin::sim {
 
 namespace {
 
-struct StatusText {
-  GrblStatus status;
-  const char* text;
-};
-constexpr StatusText kStatusTexts[] = {
+constexpr TextRow<GrblStatus> kStatusTexts[] = {
     {GrblStatus::ok, "ok"},
     {GrblStatus::expected_command_letter, "expected a word letter"},
     {GrblStatus::bad_number_format, "bad or missing number"},
@@ -113,9 +111,7 @@ std::string normalize(std::string_view line) {
 }  // namespace
 
 const char* describe(GrblStatus status) {
-  for (const StatusText& e : kStatusTexts)
-    if (e.status == status) return e.text;
-  return "unknown status";
+  return text_of(kStatusTexts, status, "unknown status");
 }
 
 GcodeInterpreter::GcodeInterpreter(const MachineProfile& profile) : profile_(profile) {

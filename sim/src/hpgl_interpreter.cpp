@@ -7,15 +7,13 @@
 #include <cstdlib>
 #include <string>
 
+#include "burin/core/text_table.hpp"
+
 namespace burin::sim {
 
 namespace {
 
-struct ErrorText {
-  HpglError error;
-  const char* text;
-};
-constexpr ErrorText kErrorTexts[] = {
+constexpr TextRow<HpglError> kErrorTexts[] = {
     {HpglError::none, "no error"},
     {HpglError::unknown_instruction, "instruction not recognized"},
     {HpglError::wrong_parameter_count, "wrong number of parameters"},
@@ -52,9 +50,7 @@ bool parse_parameters(std::string_view s, std::vector<double>& out) {
 }  // namespace
 
 const char* describe(HpglError error) {
-  for (const ErrorText& e : kErrorTexts)
-    if (e.error == error) return e.text;
-  return "unknown error";
+  return text_of(kErrorTexts, error, "unknown error");
 }
 
 bool next_hpgl_instruction(std::string_view buffer, bool at_end, std::string& instruction,

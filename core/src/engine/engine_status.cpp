@@ -1,13 +1,11 @@
 #include "burin/core/engine_status.hpp"
 
+#include "burin/core/text_table.hpp"
+
 namespace burin {
 
 namespace {
-struct Entry {
-  EngineStatus status;
-  const char* text;
-};
-constexpr Entry kTable[] = {
+constexpr TextRow<EngineStatus> kTable[] = {
     {EngineStatus::ok, "ok"},
     {EngineStatus::arena_exhausted, "engine arena exhausted (smaller than bytes_needed)"},
     {EngineStatus::too_many_points,
@@ -23,9 +21,7 @@ constexpr Entry kTable[] = {
 }  // namespace
 
 const char* describe(EngineStatus status) {
-  for (const Entry& e : kTable)
-    if (e.status == status) return e.text;
-  return "unknown status";
+  return text_of(kTable, status, "unknown status");
 }
 
 }  // namespace burin
