@@ -15,19 +15,22 @@ namespace {
 constexpr std::size_t kArenaLimit = std::size_t(2) << 30;  // 2 GiB per shape
 
 void collect(void* context, const MarkView& view) {
-  auto& marks = *static_cast<std::vector<Mark>*>(context);
-  Mark m;
-  m.shape = view.shape;
-  m.shape_index = view.shape_index;
-  m.pen = view.pen;
-  m.points.assign(view.points, view.points + view.count);
-  marks.push_back(std::move(m));
+  static_cast<std::vector<Mark>*>(context)->push_back(owned_mark(view));
 }
 
 std::string shape_label(const HatchingShape& shape, std::size_t index) {
   return "shape " + std::to_string(index) + (shape.name.empty() ? "" : " (\"" + shape.name + "\")");
 }
 }  // namespace
+
+Mark owned_mark(const MarkView& view) {
+  Mark m;
+  m.shape = view.shape;
+  m.shape_index = view.shape_index;
+  m.pen = view.pen;
+  m.points.assign(view.points, view.points + view.count);
+  return m;
+}
 
 std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, HatchStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE burin::core burin::gcode burin::sim burin::plotter
     benchmark::benchmark burin_warnings util)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # test helpers
   target_compile_definitions(${name} PRIVATE BURIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BURIN_EXE="$<TARGET_FILE:burin>")
 endforeach()

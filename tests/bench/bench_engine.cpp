@@ -6,47 +6,24 @@
 // Targets (Release, 2 cores): A3 scene < 100 ms; 1000 x 1000 square < 200 ms.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
 #include "burin/core/scene_io.hpp"
+#include "core/shape_builder.hpp"
 
 namespace {
 
 using namespace burin;
 
-struct Tally {
-  std::size_t marks = 0, points = 0;
-};
-void tally(void* context, const MarkView& view) {
-  auto* t = static_cast<Tally*>(context);
-  ++t->marks;
-  t->points += view.count;
-}
-
-Tensor tensor_of(double x, double y) {
-  const double l = std::hypot(x, y);
-  return {x * x / (l * l), x * y / (l * l), y * y / (l * l)};
-}
-
 HatchingShape big_square(bool vortex) {
-  HatchingShape s;
+  // 50 x 50: the Section 3 default for a shape filling a square canvas.
+  HatchingShape s = test::square_shape(1000, 50, 5.0, 1.0, -45);  // diagonal (1, 1), y down
   s.name = vortex ? "vortex" : "diagonal";
-  s.bbox = {0, 0, 1000, 1000};
-  s.cols = s.rows = 50;  // Section 3 default for a shape filling a square canvas
-  s.width = ScalarGrid(50, 50, 1.0);
-  s.spacing = ScalarGrid(50, 50, 5.0);
-  s.direction = TensorGrid(50, 50, tensor_of(1, 1));
   if (vortex)
-    for (int r = 0; r < 50; ++r)
-      for (int c = 0; c < 50; ++c) {
-        const Vec2 p = s.cell_centre(c, r);
-        s.direction.at(c, r) = tensor_of(-(p.y - 500), p.x - 500);
-      }
-  s.mask = {{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}};
+    test::set_directions(s, [](Vec2 p) { return test::tensor_vec({-(p.y - 500), p.x - 500}); });
   s.step = 0.5;
   return s;
 }
@@ -69,7 +46,7 @@ void run_shapes(benchmark::State& state, const std::vector<HatchingShape>& shape
     arenas[i] = ArenaBuffer(sizes.back());
     if (warm) std::memset(arenas[i].data(), 0, sizes.back());
   }
-  Tally t;
+  test::MarkTally t;
   for (auto _ : state) {
     if (!warm) {
       state.PauseTiming();
@@ -78,8 +55,8 @@ void run_shapes(benchmark::State& state, const std::vector<HatchingShape>& shape
     }
     t = {};
     for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const EngineRun run =
-          run_engine(shapes[i], options[i], arenas[i].data(), sizes[i], MarkSink{&tally, &t});
+      const EngineRun run = run_engine(shapes[i], options[i], arenas[i].data(), sizes[i],
+                                       MarkSink{&test::tally_mark, &t});
       if (run.status != EngineStatus::ok) state.SkipWithError(describe(run.status));
     }
     benchmark::DoNotOptimize(t);

@@ -75,13 +75,17 @@ struct EngineResult {
 };
 
 inline void collect_mark(void* context, const MarkView& view) {
-  auto* marks = static_cast<std::vector<Mark>*>(context);
-  Mark m;
-  m.shape = view.shape;
-  m.shape_index = view.shape_index;
-  m.pen = view.pen;
-  m.points.assign(view.points, view.points + view.count);
-  marks->push_back(std::move(m));
+  static_cast<std::vector<Mark>*>(context)->push_back(owned_mark(view));
+}
+
+// A sink that only counts, for runs that must not allocate (and for benchmarks).
+struct MarkTally {
+  std::size_t marks = 0, points = 0;
+};
+inline void tally_mark(void* context, const MarkView& view) {
+  auto* t = static_cast<MarkTally*>(context);
+  ++t->marks;
+  t->points += view.count;
 }
 
 inline EngineResult run_shape(const HatchingShape& shape, Seeding seeding = Seeding::neighbour,

@@ -107,15 +107,6 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
 namespace burin::test {
 namespace {
 
-struct Tally {
-  std::size_t marks = 0, points = 0;
-};
-void tally(void* context, const MarkView& view) {
-  auto* t = static_cast<Tally*>(context);
-  ++t->marks;
-  t->points += view.count;
-}
-
 HatchingShape scene_with_barriers() {
   HatchingShape s = square_shape(80, 40, 1.5, 0.3, 20);
   s.mask.push_back(circle({40, 40}, 8));  // a hole: nested curves, even-odd
@@ -150,8 +141,8 @@ TEST(EngineAlloc, FullGenerationWithBarriersAllocatesNothing) {
     const std::size_t bytes = engine_bytes_needed(s, o);
     ASSERT_GT(bytes, 0u);
     std::unique_ptr<std::byte[]> arena(new std::byte[bytes]);
-    Tally t;
-    const MarkSink sink{&tally, &t};
+    MarkTally t;
+    const MarkSink sink{&tally_mark, &t};
     g_allocations = 0;
     g_counting = true;
     const EngineRun run = run_engine(s, o, arena.get(), bytes, sink);

@@ -35,4 +35,7 @@ struct Mark {
   std::vector<MarkPoint> points;
 };
 
+// An owned copy of a mark the engine hands to a sink (host side: it allocates).
+Mark owned_mark(const MarkView& view);
+
 }  // namespace burin
