@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "burin/core/scene_io.hpp"
-#include "test_hatch_cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace burin {
 namespace {

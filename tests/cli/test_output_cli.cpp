@@ -1,28 +1,19 @@
 // burin gcode | hpgl | svg | stats, run as a subprocess.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace burin::output_cli_test {
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Outcome = test::CliRun;
+using test::read_file;
 
 std::string temp(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -32,18 +23,7 @@ std::string temp(const std::string& name) {
 
 // `cd DIR && burin ARGS`, capturing both streams.
 Outcome burin(const std::string& args, const std::string& dir = BURIN_SOURCE_DIR) {
-  static int n = 0;
-  const std::string base = temp("run" + std::to_string(n++));
-  const std::string cmd = "cd '" + dir + "' && '" + std::string(BURIN_EXE) + "' " + args + " >" +
-                          base + ".out 2>" + base + ".err </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
-  std::filesystem::remove(base + ".out");
-  std::filesystem::remove(base + ".err");
-  return r;
+  return test::run_burin(args, "cd '" + dir + "' && ");
 }
 
 const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
@@ -56,8 +36,8 @@ TEST(OutputCli, GcodeFromTheRepoRootAndFromElsewhereIsTheSame) {
   const Outcome r2 = burin("gcode " + kScene + " -o " + b + " --machine generic-grbl-servo -q",
                            std::filesystem::temp_directory_path().string());
   ASSERT_EQ(r2.code, 0) << r2.err;
-  const std::string text = slurp(a);
-  EXPECT_EQ(text, slurp(b));  // deterministic, and the profile was found from /tmp too
+  const std::string text = read_file(a);
+  EXPECT_EQ(text, read_file(b));  // deterministic, and the profile was found from /tmp too
   EXPECT_NE(text.find("\nG21\nG90\n"), std::string::npos);
   std::istringstream lines(text);
   std::string line;
@@ -94,7 +74,7 @@ TEST(OutputCli, OversizePlotIsRefusedAndAnOldFileSurvives) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("exceeds paper A4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" mm along "), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(out), "keep\n");
+  EXPECT_EQ(read_file(out), "keep\n");
   std::filesystem::remove(out);
 }
 
@@ -102,12 +82,12 @@ TEST(OutputCli, HpglSvgAndStats) {
   const std::string hpgl = temp("o.hpgl"), svg = temp("o.svg");
   Outcome r = burin("hpgl configs/scenes/default.json -o " + hpgl + " -q");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string h = slurp(hpgl);
+  const std::string h = read_file(hpgl);
   EXPECT_EQ(h.rfind("IN;\nSP1;\nVS38;\n", 0), 0u);
   EXPECT_NE(h.find("\nPU;SP0;\n"), std::string::npos);
   r = burin("svg configs/scenes/default.json -o " + svg + " -q --machine hp7475a");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(slurp(svg).find("inkscape:groupmode=\"layer\" inkscape:label=\"pen 1\""),
+  EXPECT_NE(read_file(svg).find("inkscape:groupmode=\"layer\" inkscape:label=\"pen 1\""),
             std::string::npos);
   r = burin("stats configs/scenes/default.json -q");
   ASSERT_EQ(r.code, 0) << r.err;

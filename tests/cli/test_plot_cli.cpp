@@ -3,29 +3,23 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
+
+namespace test = burin::test;
 
 namespace fs = std::filesystem;
 
 const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = test::CliRun;
+using test::read_file;
 
 class PlotCli : public ::testing::Test {
  protected:
@@ -38,16 +32,7 @@ class PlotCli : public ::testing::Test {
   std::string file(const std::string& name) const { return dir_ + "/" + name; }
 
   // Runs burin with a time limit (coreutils timeout), stdin from /dev/null.
-  Result burin(const std::string& args) const {
-    const std::string cmd = "timeout 60 " + std::string(BURIN_EXE) + " " + args + " >" +
-                            file("stdout") + " 2>" + file("stderr") + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(file("stdout"));
-    r.err = slurp(file("stderr"));
-    return r;
-  }
+  Result burin(const std::string& args) const { return test::run_burin(args, "timeout 60 "); }
   std::string dir_;
 };
 
@@ -85,10 +70,10 @@ TEST_F(PlotCli, OutputKeepsTheJobAndTheJournalSaysComplete) {
   const Result r =
       burin("plot " + kScene + " -q -o " + file("job.gcode") + " --preview " + file("p.png"));
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string job = slurp(file("job.gcode"));
+  const std::string job = read_file(file("job.gcode"));
   EXPECT_TRUE(has(job, "G21\nG90\n"));
   EXPECT_TRUE(fs::file_size(file("p.png")) > 1000);
-  const std::string journal = slurp(file("job.gcode.journal"));
+  const std::string journal = read_file(file("job.gcode.journal"));
   EXPECT_EQ(journal.rfind("burin-journal 1\n", 0), 0u);
   EXPECT_TRUE(has(journal, "\nend complete "));
   // Resuming a complete job sends nothing and says so.

@@ -1,31 +1,23 @@
 // `burin shape` sub-commands as a user runs them (subprocess): append, list, remove, and a bad
 // op that must leave the scene file untouched.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
+
+namespace test = burin::test;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::CliRun;
+using test::read_file;
 
 class ShapeCli : public ::testing::Test {
  protected:
@@ -43,15 +35,9 @@ class ShapeCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun burin(const std::string& args) {
-    const fs::path out = dir_ / "out.txt", err = dir_ / "err.txt";
-    const std::string cmd = std::string("'") + BURIN_EXE + "' " + args + " > '" + out.string() +
-                            "' 2> '" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
+  CliRun burin(const std::string& args) { return test::run_burin(args); }
   json ops(const std::string& shape_index = "0") {
-    const json doc = json::parse(slurp(scene_));
+    const json doc = json::parse(read_file(scene_));
     const json& s = doc["shapes"][std::stoul(shape_index)];
     return s.contains("ops") ? s["ops"] : json::array();
   }
@@ -93,12 +79,12 @@ TEST_F(ShapeCli, AppendListAndRemoveRoundTrip) {
 }
 
 TEST_F(ShapeCli, BadOpIsRefusedAndTheFileStaysAsItWas) {
-  const std::string before = slurp(scene_);
+  const std::string before = read_file(scene_);
   CliRun r = burin("shape blend " + scene_ +
                    " --field width --stroke '10,10 50,50' --radius -1 --width 1");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("/shapes/0/ops/0/radius"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(scene_), before);
+  EXPECT_EQ(read_file(scene_), before);
 
   r = burin("shape fill " + scene_ + " --field width --kind simple --value abc");
   EXPECT_NE(r.code, 0);
@@ -109,7 +95,7 @@ TEST_F(ShapeCli, BadOpIsRefusedAndTheFileStaysAsItWas) {
   EXPECT_NE(r.err.find("no op 4 (the shape has 0 ops)"), std::string::npos) << r.err;
   r = burin("shape density " + scene_ + " --shape zz --factor 2");
   EXPECT_NE(r.err.find("no shape named \"zz\""), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(scene_), before);
+  EXPECT_EQ(read_file(scene_), before);
   for (const auto& e : fs::directory_iterator(dir_))  // no temporary left behind
     EXPECT_TRUE(e.path().filename() == "scene.json" || e.path().extension() == ".txt") << e.path();
 }
@@ -120,7 +106,7 @@ TEST_F(ShapeCli, CreateOpsStartANewSceneAndShape) {
                    " --name blob --curve '10,10 60,12 50,50 12,40' --spacing 1.5 --width 0.4 "
                    "--canvas 100,80");
   ASSERT_EQ(r.code, 0) << r.err;
-  json doc = json::parse(slurp(fresh));
+  json doc = json::parse(read_file(fresh));
   EXPECT_EQ(doc["canvas"]["height"], 80);
   ASSERT_EQ(doc["shapes"].size(), 1u);
   EXPECT_EQ(doc["shapes"][0]["name"], "blob");
@@ -128,7 +114,7 @@ TEST_F(ShapeCli, CreateOpsStartANewSceneAndShape) {
   r = burin("shape create-from-strokes " + fresh +
             " --name hill --stroke '0,0 50,5' --stroke '0,30 50,40' --widths 0.1,0.9");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(json::parse(slurp(fresh))["shapes"].size(), 2u);
+  EXPECT_EQ(json::parse(read_file(fresh))["shapes"].size(), 2u);
   r = burin("shape create_from_curve " + fresh + " --name hill --curve '0,0 5,0 5,5'");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("exists already"), std::string::npos) << r.err;

@@ -1,4 +1,4 @@
-// Running the burin executable (BURIN_EXE) in a subprocess for the hatch/import CLI tests.
+// Running the burin executable (BURIN_EXE) in a subprocess, as a user does, for the CLI tests.
 #pragma once
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 namespace burin::test {
 
 struct CliRun {
-  int code = -1;  // exit status
+  int code = -1;  // exit status (128 + the signal if one ended it)
   std::string out, err;
 };
 
@@ -27,7 +27,7 @@ inline std::string read_file(const std::string& path) {
 inline CliRun run_burin(const std::string& args, const std::string& shell_prefix = "") {
   static int counter = 0;
   const std::string base =
-      "/tmp/burin-hatch-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+      "/tmp/burin-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   const std::string cmd = shell_prefix + "'" + BURIN_EXE + "' " + args + " >" + base + ".out 2>" +
                           base + ".err </dev/null";
   const int status = std::system(cmd.c_str());
