@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "burin/sim/device.hpp"
 #include "burin/sim/gcode_interpreter.hpp"
+#include "feed_device.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);
@@ -27,13 +27,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gcode.execute(input.substr(start, end - start), ++line, blocks);
     start = end + 1;
   }
-  auto device = burin::sim::make_device(profile, {}, 0);
-  double t = 0;
-  for (std::size_t i = 0; i < input.size(); i += 16) {
-    device->receive(input.substr(i, 16), t);
-    device->advance(t);
-    device->take_output(t);
-    t += 0.01;
-  }
+  feed_device(profile, input, 16);
   return 0;
 }

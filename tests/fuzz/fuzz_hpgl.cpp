@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "burin/sim/device.hpp"
 #include "burin/sim/hpgl_interpreter.hpp"
+#include "feed_device.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);
@@ -21,13 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   burin::sim::HpglInterpreter hpgl(profile);
   std::vector<burin::sim::Block> blocks;
   hpgl.execute_text(input, 1, blocks);
-  auto device = burin::sim::make_device(profile, {}, 0);
-  double t = 0;
-  for (std::size_t i = 0; i < input.size(); i += 32) {
-    device->receive(input.substr(i, 32), t);
-    device->advance(t);
-    device->take_output(t);
-    t += 0.01;
-  }
+  feed_device(profile, input, 32);
   return 0;
 }
