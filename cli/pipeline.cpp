@@ -1,8 +1,7 @@
 #include "pipeline.hpp"
 
-#include <algorithm>
 #include <cstdio>
-#include <iterator>
+#include <string>
 
 #include "burin/core/error.hpp"
 #include "burin/core/scene_io.hpp"
@@ -12,28 +11,10 @@ namespace burin::cli {
 
 std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,
                                       HatchStats* total) {
-  std::vector<Mark> marks;
   Progress progress("shapes", scene.shapes.size(), quiet);
-  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-    Scene one;
-    one.canvas_width = scene.canvas_width;
-    one.canvas_height = scene.canvas_height;
-    one.source = scene.source;
-    one.shapes.push_back(scene.shapes[i]);
-    HatchStats stats;
-    std::vector<Mark> part = hatch_scene(one, hatch, &stats);
-    for (Mark& m : part) m.shape_index = int(i);
-    marks.insert(marks.end(), std::make_move_iterator(part.begin()),
-                 std::make_move_iterator(part.end()));
-    if (total) {
-      total->marks += stats.marks;
-      total->points += stats.points;
-      total->arena_bytes = std::max(total->arena_bytes, stats.arena_bytes);
-      total->milliseconds += stats.milliseconds;
-    }
-    progress.update(i + 1, std::to_string(marks.size()) + " marks");
-  }
-  return marks;
+  return hatch_scene(scene, hatch, total, [&](std::size_t shapes_done, std::size_t marks) {
+    progress.update(shapes_done, std::to_string(marks) + " marks");
+  });
 }
 
 Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,

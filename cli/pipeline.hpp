@@ -9,8 +9,7 @@
 
 namespace burin::cli {
 
-// Hatches one shape at a time so the progress bar moves on scenes with many shapes; marks keep
-// their shape's index. Sums the per-shape stats into *total (arena_bytes: the largest) if given.
+// hatch_scene() with a progress bar that moves shape by shape; stats into *total if given.
 std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,
                                       HatchStats* total = nullptr);
 

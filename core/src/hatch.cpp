@@ -32,7 +32,8 @@ Mark owned_mark(const MarkView& view) {
   return m;
 }
 
-std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, HatchStats* stats) {
+std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, HatchStats* stats,
+                              const HatchProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Mark> marks;
   HatchStats total;
@@ -64,6 +65,7 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
     total.marks += run.marks;
     total.points += run.points;
     total.arena_bytes = std::max(total.arena_bytes, bytes);
+    if (progress) progress(i + 1, marks.size());
   }
   total.milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

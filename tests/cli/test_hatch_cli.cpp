@@ -197,15 +197,18 @@ TEST_F(HatchCli, ImportOfABadDrawingNamesTheElementAndWritesNothing) {
 }
 
 // A shape whose arena the system refuses (here an address-space limit of 400 MB against the
-// 870 MiB a 1 m square at spacing 1 and step 0.2 needs) is one clear message and no output.
+// 870 MiB a 1 m square at spacing 1 and step 0.2 needs) is one clear message naming that shape
+// by its place in the scene, and no output.
 TEST_F(HatchCli, RefusedEngineMemoryNamesTheShapeAndTheSize) {
   const std::string scene = out("big.json");
   std::ofstream(scene) << R"({"burin": 1, "canvas": {"width": 1000, "height": 1000}, "shapes": [
+      {"name": "small", "mask": [[[0, 0], [10, 0], [10, 10], [0, 10]]],
+       "width": 0.5, "spacing": 1.0, "direction": 30},
       {"name": "big", "mask": [[[0, 0], [1000, 0], [1000, 1000], [0, 1000]]],
        "width": 0.5, "spacing": 1.0, "direction": 30, "step": 0.2}]})";
   const CliRun r = run_burin("hatch " + scene + " -o " + out("marks.json"), "ulimit -v 400000; ");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("shape 0 (\"big\"): could not reserve"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("shape 1 (\"big\"): could not reserve"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("MiB for the engine"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out("marks.json")));
 }

@@ -2,6 +2,7 @@
 // The engine itself (burin/core/engine.hpp) is allocation-free and streams marks to a MarkSink.
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,12 @@ struct HatchStats {
   double milliseconds = 0;
 };
 
+// Called after each shape with the shapes done and the marks collected so far (progress bars).
+using HatchProgress = std::function<void(std::size_t shapes_done, std::size_t marks)>;
+
 // Hatches every shape in scene order. On an engine status other than ok, throws
 // std::runtime_error naming the shape and the status description.
 std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options,
-                              HatchStats* stats = nullptr);
+                              HatchStats* stats = nullptr, const HatchProgress& progress = {});
 
 }  // namespace burin
