@@ -3,7 +3,6 @@
 // is written, atomically: a bad op never reaches the file.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "burin/core/atomic_file.hpp"
 #include "burin/core/error.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/core/text_file.hpp"
 #include "commands.hpp"
 
 namespace burin::cli {
@@ -227,12 +227,9 @@ Json read_doc(const std::string& path) {
     throw InputError(path, "",
                      "burin shape edits JSON scenes; convert the drawing first: burin import " +
                          path + " -o scene.json");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the scene file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path);
   try {
-    return Json::parse(text.str());
+    return Json::parse(text);
   } catch (const Json::exception&) {
     load_scene(path);  // the loader's message names line and column
     throw InputError(path, "", "invalid JSON");

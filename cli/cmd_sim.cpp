@@ -3,11 +3,10 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "burin/core/error.hpp"
+#include "burin/core/text_file.hpp"
 #include "burin/gcode/profile.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/sim/emulator.hpp"
@@ -28,14 +27,6 @@ bool has_suffix(const std::string& s, std::initializer_list<const char*> suffixe
   return false;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct PreviewArgs {
   std::string input, output, machine, paper;
   double px_per_mm = 10;
@@ -54,7 +45,7 @@ void run_preview(const PreviewArgs& a) {
     throw InputError(a.input, "", "a G-code file needs a GRBL machine (--machine NAME)");
   std::string program;
   if (is_hpgl || is_gcode) {
-    program = read_text(a.input);
+    program = read_text_file(a.input);
   } else {
     // A scene goes the whole way: hatch, plan, write, then interpret what the machine gets.
     const Plan plan = plan_scene_file(a.input, machine, PlanOptions{}, HatchOptions{}, a.quiet);

@@ -65,7 +65,5 @@ void validate_mask(std::vector<Polyline>& mask, const At& at);
 Scene scene_from_json(const json& doc, const std::string& file, const std::string& scene_dir);
 // Text to JSON; syntax errors name line and column, duplicate keys their JSON pointer.
 json parse_text(const std::string& text, const std::string& file);
-// Whole file as text (at most 512 MiB); InputError naming the file when it cannot be read.
-std::string read_text_file(const std::string& path);
 
 }  // namespace burin::scene_json

@@ -1,14 +1,11 @@
 // Entry points of scene reading (burin/core/scene_io.hpp): files to text, text to JSON with
 // syntax errors by line and column, JSON to the scene model.
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "burin/core/error.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/core/text_file.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin {
@@ -16,8 +13,6 @@ namespace burin {
 namespace scene_json {
 
 namespace {
-
-constexpr std::size_t kMaxFileBytes = std::size_t(512) << 20;
 
 // Tracks the JSON pointer while nlohmann's parser runs, to name duplicate keys (which the
 // parser would otherwise resolve silently by keeping the last one) and to bound nesting.
@@ -125,27 +120,13 @@ json parse_text(const std::string& text, const std::string& file) {
 
 }  // namespace scene_json
 
-std::string scene_json::read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0 || std::size_t(size) > scene_json::kMaxFileBytes)
-    throw InputError(path, "", "not a readable file of at most 512 MiB");
-  in.seekg(0);
-  std::string text(std::size_t(size), '\0');
-  in.read(text.data(), size);
-  if (!in) throw InputError(path, "", "read failed");
-  return text;
-}
-
 Scene parse_scene_json(const std::string& text, const std::string& source_name) {
   return scene_json::scene_from_json(scene_json::parse_text(text, source_name), source_name,
                                      scene_json::directory_of(source_name));
 }
 
 Scene load_scene_json(const std::string& path) {
-  return parse_scene_json(scene_json::read_text_file(path), path);
+  return parse_scene_json(read_text_file(path), path);
 }
 
 Scene load_scene(const std::string& path) {

@@ -9,6 +9,7 @@
 
 #include "burin/core/error.hpp"
 #include "burin/core/svg_import.hpp"
+#include "burin/core/text_file.hpp"
 #include "scene_json_detail.hpp"
 #include "svg_document.hpp"
 #include "svg_shape_params.hpp"
@@ -274,7 +275,7 @@ json svg_to_scene_json(const std::string& text, const std::string& source,
 }
 
 json import_svg_json(const std::string& path, const SvgImportOptions& o) {
-  return svg_to_scene_json(scene_json::read_text_file(path), path, o);
+  return svg_to_scene_json(read_text_file(path), path, o);
 }
 
 Scene parse_svg_scene(const std::string& text, const std::string& source,
@@ -283,7 +284,7 @@ Scene parse_svg_scene(const std::string& text, const std::string& source,
 }
 
 Scene import_svg_scene(const std::string& path) {
-  return parse_svg_scene(scene_json::read_text_file(path), path);
+  return parse_svg_scene(read_text_file(path), path);
 }
 
 }  // namespace burin

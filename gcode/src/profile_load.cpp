@@ -6,11 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "burin/core/error.hpp"
+#include "burin/core/text_file.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin {
@@ -340,11 +340,7 @@ MachineProfile load_machine_profile(const std::string& name_or_path) {
     if (path.empty())
       throw InputError(name_or_path, "", "no such machine profile; looked in:" + tried);
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open machine profile");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_machine_profile(text.str(), path);
+  return parse_machine_profile(read_text_file(path), path);
 }
 
 }  // namespace burin
