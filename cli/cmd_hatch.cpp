@@ -31,12 +31,6 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return tail == suffix;
 }
 
-Seeding seeding_of(const std::string& name) {
-  if (name == "grid") return Seeding::grid;
-  if (name == "line") return Seeding::line;
-  return Seeding::neighbour;
-}
-
 // The loader bounds each shape's own step; a --step override gets the same memory budget.
 void check_step_budget(const Scene& scene, double step) {
   constexpr double kMaxMarkPoints = 5e7;  // as docs/scene-format.md, "Limits"

@@ -21,12 +21,6 @@ struct OutputArgs {
   bool no_optimize = false, pressure = false, quiet = false;
 };
 
-Seeding seeding_of(const std::string& name) {
-  if (name == "grid") return Seeding::grid;
-  if (name == "line") return Seeding::line;
-  return Seeding::neighbour;
-}
-
 std::string clock_text(double seconds) {
   const long s = long(seconds + 0.5);
   char buf[32];

@@ -37,6 +37,12 @@ Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machin
   return plan;
 }
 
+Seeding seeding_of(const std::string& name) {
+  if (name == "grid") return Seeding::grid;
+  if (name == "line") return Seeding::line;
+  return Seeding::neighbour;
+}
+
 int parse_passes_option(const std::string& text) {
   if (text == "auto") return 0;
   int value = 0;

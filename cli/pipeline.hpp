@@ -18,6 +18,9 @@ std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& ha
 Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
                      const PlanOptions& options, const HatchOptions& hatch, bool quiet);
 
+// --seeding's value (grid, line, neighbour; CLI11 has already checked it) as the engine's enum.
+Seeding seeding_of(const std::string& name);
+
 // "auto" -> 0, "1".."999" -> N; anything else throws InputError naming the option.
 int parse_passes_option(const std::string& text);
 
