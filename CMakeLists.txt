@@ -46,6 +46,7 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 
+add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(gcode)
 add_subdirectory(plotter)

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "burin/core/atomic_file.hpp"
-#include "burin/core/error.hpp"
+#include "burin/base/atomic_file.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/hatch.hpp"
 #include "burin/core/marks_io.hpp"
 #include "burin/core/scene_io.hpp"

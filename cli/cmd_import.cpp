@@ -3,7 +3,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "burin/core/atomic_file.hpp"
+#include "burin/base/atomic_file.hpp"
 #include "burin/core/svg_import.hpp"
 #include "commands.hpp"
 

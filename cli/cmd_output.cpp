@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "burin/core/atomic_file.hpp"
-#include "burin/core/error.hpp"
+#include "burin/base/atomic_file.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/profile.hpp"
 #include "burin/gcode/writers.hpp"

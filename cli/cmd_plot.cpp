@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/profile.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/plotter/control.hpp"

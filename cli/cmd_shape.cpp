@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "burin/core/atomic_file.hpp"
-#include "burin/core/error.hpp"
+#include "burin/base/atomic_file.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/scene_io.hpp"
-#include "burin/core/text_file.hpp"
+#include "burin/base/text_file.hpp"
 #include "commands.hpp"
 
 namespace burin::cli {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "burin/core/error.hpp"
-#include "burin/core/text_file.hpp"
+#include "burin/base/error.hpp"
+#include "burin/base/text_file.hpp"
 #include "burin/gcode/profile.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/sim/emulator.hpp"

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/scene_io.hpp"
 #include "progress.hpp"
 

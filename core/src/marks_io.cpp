@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 
 namespace burin {
 

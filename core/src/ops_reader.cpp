@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/mask_boolean.hpp"
 
 namespace burin::ops {

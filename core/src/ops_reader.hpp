@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin::ops {
 

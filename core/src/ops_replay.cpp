@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/fields.hpp"
 #include "burin/core/mask_boolean.hpp"
 #include "burin/core/ops.hpp"

@@ -3,9 +3,9 @@
 #include <cctype>
 #include <set>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/scene_io.hpp"
-#include "burin/core/text_file.hpp"
+#include "burin/base/text_file.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin {

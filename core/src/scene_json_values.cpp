@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin::scene_json {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin::svg {
 

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/svg_import.hpp"
-#include "burin/core/text_file.hpp"
+#include "burin/base/text_file.hpp"
 #include "scene_json_detail.hpp"
 #include "svg_document.hpp"
 #include "svg_shape_params.hpp"

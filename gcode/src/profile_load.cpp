@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "burin/core/error.hpp"
-#include "burin/core/text_file.hpp"
+#include "burin/base/error.hpp"
+#include "burin/base/text_file.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin {

@@ -1,6 +1,6 @@
 #include <stdexcept>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin {

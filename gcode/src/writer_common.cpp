@@ -5,8 +5,8 @@
 #include <limits>
 #include <ostream>
 
-#include "burin/core/atomic_file.hpp"
-#include "burin/core/text_table.hpp"
+#include "burin/base/atomic_file.hpp"
+#include "burin/base/text_table.hpp"
 #include "burin/gcode/machine_map.hpp"
 #include "burin/gcode/writers.hpp"
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/writers.hpp"
 
 namespace burin {

@@ -1,11 +1,11 @@
 #include "burin/plotter/grbl_codes.hpp"
 
-#include "text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin::grbl {
 
 namespace {
-constexpr plotter::TextRow<int> kErrors[] = {
+constexpr TextRow<int> kErrors[] = {
     {1, "G-code words consist of a letter and a value. Letter was not found."},
     {2, "Numeric value format is not valid or missing an expected value."},
     {3, "Grbl '$' system command was not recognized or supported."},
@@ -45,7 +45,7 @@ constexpr plotter::TextRow<int> kErrors[] = {
      "than its configured axis."},
     {38, "Tool number greater than max supported value."},
 };
-constexpr plotter::TextRow<int> kAlarms[] = {
+constexpr TextRow<int> kAlarms[] = {
     {1, "Hard limit triggered. Machine position is likely lost due to sudden and immediate halt."},
     {2, "G-code motion target exceeds machine travel. Machine position safely retained."},
     {3, "Reset while in motion. Grbl cannot guarantee position. Lost steps are likely."},
@@ -60,10 +60,10 @@ constexpr plotter::TextRow<int> kAlarms[] = {
 }  // namespace
 
 const char* error_description(int code) {
-  return plotter::text_of(kErrors, code, "unknown error");
+  return text_of(kErrors, code, "unknown error");
 }
 const char* alarm_description(int code) {
-  return plotter::text_of(kAlarms, code, "unknown alarm");
+  return text_of(kAlarms, code, "unknown alarm");
 }
 
 }  // namespace burin::grbl

@@ -7,7 +7,7 @@
 
 #include "reply_reader.hpp"
 #include "session_base.hpp"
-#include "text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin::plotter {
 

@@ -9,7 +9,7 @@
 
 #include "fd_port.hpp"
 #include "port_backends.hpp"
-#include "text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin::plotter {
 

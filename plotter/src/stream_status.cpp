@@ -1,6 +1,6 @@
 #include "burin/plotter/stream.hpp"
 
-#include "text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin::plotter {
 

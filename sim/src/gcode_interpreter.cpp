@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "burin/core/text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin::sim {
 

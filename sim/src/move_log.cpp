@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "burin/core/atomic_file.hpp"
-#include "burin/core/error.hpp"
+#include "burin/base/atomic_file.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/machine_map.hpp"
 
 namespace burin::sim {

@@ -11,7 +11,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "burin/core/atomic_file.hpp"
+#include "burin/base/atomic_file.hpp"
 #include "burin/gcode/machine_map.hpp"
 
 namespace burin::sim {

@@ -5,7 +5,7 @@
 #include <pugixml.hpp>
 #include <sstream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/marks_io.hpp"
 
 namespace burin {

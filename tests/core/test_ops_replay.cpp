@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/ops.hpp"
 #include "test_ops_support.hpp"
 

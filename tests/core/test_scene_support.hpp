@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/scene_io.hpp"
 
 namespace burin::test {

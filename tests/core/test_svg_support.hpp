@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "burin/core/error.hpp"
-#include "burin/core/geometry.hpp"
+#include "burin/base/error.hpp"
+#include "burin/base/geometry.hpp"
 #include "burin/core/svg_import.hpp"
 
 namespace burin::test {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/core/svg_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

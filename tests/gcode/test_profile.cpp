@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin {

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 #include "burin/gcode/machine_map.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"

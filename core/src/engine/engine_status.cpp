@@ -1,6 +1,6 @@
 #include "burin/core/engine_status.hpp"
 
-#include "burin/core/text_table.hpp"
+#include "burin/base/text_table.hpp"
 
 namespace burin {
 

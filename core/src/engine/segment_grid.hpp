@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "arena.hpp"
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 #include "floor_int.hpp"
 
 namespace burin::engine {

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin {
 

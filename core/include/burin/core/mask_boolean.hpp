@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 #include "burin/core/grid.hpp"
 
 namespace burin {

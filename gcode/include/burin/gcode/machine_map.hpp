@@ -9,7 +9,7 @@
 // (hpgl_x_min..hpgl_x_max, hpgl_y_min..hpgl_y_max); hpgl_rotate turns the page 90 degrees so the
 // scene x axis runs along device +Y (burin rotates itself; no RO instruction is sent).
 #pragma once
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin {

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin {
 

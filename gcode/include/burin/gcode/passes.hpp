@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 #include "burin/core/mark.hpp"
 
 namespace burin {

@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 
 namespace burin::sim {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "burin/core/geometry.hpp"
+#include "burin/base/geometry.hpp"
 #include "burin/gcode/penpath.hpp"
 #include "burin/gcode/profile.hpp"
 #include "burin/sim/motion.hpp"

@@ -1,10 +1,10 @@
-#include "burin/core/text_file.hpp"
+#include "burin/base/text_file.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
-#include "burin/core/error.hpp"
+#include "burin/base/error.hpp"
 
 namespace burin {
 

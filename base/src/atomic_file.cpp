@@ -1,4 +1,4 @@
-#include "burin/core/atomic_file.hpp"
+#include "burin/base/atomic_file.hpp"
 
 #include <unistd.h>
 

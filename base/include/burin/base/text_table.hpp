@@ -1,10 +1,9 @@
 // Status and error descriptions as constant tables (grbl's errors.c style): one row per code,
 // looked up by a linear scan — the tables are short and only read to word a message.
-// (plotter/ may not use core: burin/core/text_table.hpp holds the same few lines for the rest.)
 #pragma once
 #include <cstddef>
 
-namespace burin::plotter {
+namespace burin {
 
 template <class Key>
 struct TextRow {
@@ -20,4 +19,4 @@ constexpr const char* text_of(const TextRow<Key> (&table)[N], Key key, const cha
   return fallback;
 }
 
-}  // namespace burin::plotter
+}  // namespace burin
