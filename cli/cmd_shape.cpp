@@ -10,8 +10,8 @@
 
 #include "burin/base/atomic_file.hpp"
 #include "burin/base/error.hpp"
-#include "burin/core/scene_io.hpp"
 #include "burin/base/text_file.hpp"
+#include "burin/core/scene_io.hpp"
 #include "commands.hpp"
 
 namespace burin::cli {

@@ -4,8 +4,8 @@
 #include <set>
 
 #include "burin/base/error.hpp"
-#include "burin/core/scene_io.hpp"
 #include "burin/base/text_file.hpp"
+#include "burin/core/scene_io.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin {

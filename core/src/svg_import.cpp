@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "burin/base/error.hpp"
-#include "burin/core/svg_import.hpp"
 #include "burin/base/text_file.hpp"
+#include "burin/core/svg_import.hpp"
 #include "scene_json_detail.hpp"
 #include "svg_document.hpp"
 #include "svg_shape_params.hpp"

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cstdlib>
 
+#include "burin/base/text_table.hpp"
 #include "reply_reader.hpp"
 #include "session_base.hpp"
-#include "burin/base/text_table.hpp"
 
 namespace burin::plotter {
 

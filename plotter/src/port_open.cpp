@@ -7,9 +7,9 @@
 #include <climits>
 #include <cstring>
 
+#include "burin/base/text_table.hpp"
 #include "fd_port.hpp"
 #include "port_backends.hpp"
-#include "burin/base/text_table.hpp"
 
 namespace burin::plotter {
 
