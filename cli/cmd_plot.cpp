@@ -30,8 +30,10 @@ namespace fs = std::filesystem;
 struct PlotArgs {
   std::string scene, machine = "generic-grbl-servo", port, paper, protocol = "counting",
                      on_error = "stop", flow, output, preview, journal, sim_log;
-  int baud = 0;          // 0 = the profile's
-  double sim_speed = 0;  // built-in simulator: motion at F x real time, 0 = instant
+  int baud = 0;       // 0 = the profile's
+  int rx_buffer = 0;  // GRBL: bytes in flight at most; 0 = the profile's rx_budget, else $I - 1
+  double stall_timeout = 0;  // s: device answers but consumes nothing; 0 = 2 (GRBL), 5 (HPGL)
+  double sim_speed = 0;      // built-in simulator: motion at F x real time, 0 = instant
   bool dry_run = false, resume = false, verbose = false, quiet = false;
 };
 
@@ -163,9 +165,10 @@ bp::StreamReport stream_job(const PlotArgs& a, const MachineProfile& m, bp::Port
   const std::string dwell = m.pen_up_delay > 0 ? "G4 P" + format_number(m.pen_up_delay, 3) : "";
   if (m.dialect == Dialect::hpgl) {
     bp::HpglOptions o;
-    o.flow = a.flow == "esc-b" || (a.flow.empty() && m.flow_control == FlowControl::none)
-                 ? bp::HpglFlow::esc_b_polling
-                 : bp::HpglFlow::port_flow_control;
+    // No handshake on the line: ESC.B pacing is the only way that cannot overflow the plotter.
+    o.flow = port_flow(a, m) == bp::PortFlow::none ? bp::HpglFlow::esc_b_polling
+                                                   : bp::HpglFlow::port_flow_control;
+    if (a.stall_timeout > 0) o.stall_ms = static_cast<int>(a.stall_timeout * 1000);
     o.first_line = first;
     if (first > 0) o.preamble = bp::hpgl_resume_preamble(lines, first);
     report = bp::stream_hpgl(port, lines, o, hooks);
@@ -175,6 +178,8 @@ bp::StreamReport stream_job(const PlotArgs& a, const MachineProfile& m, bp::Port
                                         : bp::GrblProtocol::character_counting;
     o.on_error = a.on_error == "continue" ? bp::ErrorPolicy::skip : bp::ErrorPolicy::stop;
     o.rx_buffer = m.rx_buffer;
+    o.rx_budget = a.rx_buffer > 0 ? a.rx_buffer : m.rx_budget;
+    if (a.stall_timeout > 0) o.stall_ms = static_cast<int>(a.stall_timeout * 1000);
     o.pen_up = pen_up_line(m);
     o.first_line = first;
     if (first > 0) o.preamble = bp::grbl_resume_preamble(lines, first, o.pen_up, dwell);
@@ -208,6 +213,10 @@ void run_plot(const PlotArgs& a) {
     throw InputError("", "--protocol", "expected counting or simple, got \"" + a.protocol + "\"");
   if (a.on_error != "stop" && a.on_error != "continue")
     throw InputError("", "--on-error", "expected stop or continue, got \"" + a.on_error + "\"");
+  if (!a.flow.empty() && a.flow != "none" && a.flow != "xon-xoff" && a.flow != "rts-cts" &&
+      a.flow != "esc-b")
+    throw InputError("", "--flow",
+                     "expected none, xon-xoff, rts-cts or esc-b, got \"" + a.flow + "\"");
   const MachineProfile machine = load_machine_profile(a.machine);
   if (!a.paper.empty()) machine.paper(a.paper);  // unknown paper: fail before any work
   const Plan plan = plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, a.quiet);
@@ -240,7 +249,13 @@ void run_plot(const PlotArgs& a) {
     o.png_path = preview;
     o.log_path = a.sim_log;
     o.paper = a.paper;
-    emulator = sim::Emulator::start(machine, o);
+    // The simulated plotter is set to the handshake the host uses, as a user sets the real one.
+    MachineProfile device = machine;
+    const bp::PortFlow flow = port_flow(a, machine);
+    device.flow_control = flow == bp::PortFlow::xon_xoff  ? FlowControl::xon_xoff
+                          : flow == bp::PortFlow::rts_cts ? FlowControl::rts_cts
+                                                          : FlowControl::none;
+    emulator = sim::Emulator::start(device, o);
     if (a.verbose)
       std::fprintf(stderr, "built-in simulator: %s on %s, motion speed %s\n", machine.name.c_str(),
                    emulator->device_path().c_str(),
@@ -303,6 +318,14 @@ void add_plot_commands(CLI::App& app) {
   plot->add_option("--protocol", a->protocol,
                    "GRBL: counting (character counting, default) or simple (send-response)");
   plot->add_option("--on-error", a->on_error, "GRBL error:N: stop (default) or continue");
+  plot->add_option("--rx-buffer", a->rx_buffer,
+                   "GRBL: bytes kept in flight at most (default: profile rx_budget, else the RX "
+                   "size $I reports minus 1)")
+      ->check(CLI::Range(1, 1 << 20));
+  plot->add_option("--stall-timeout", a->stall_timeout,
+                   "seconds the device may answer polls without consuming outstanding lines "
+                   "(default 2 GRBL, 5 HPGL)")
+      ->check(CLI::Range(0.1, 3600.0));
   plot->add_option("--flow", a->flow,
                    "override the profile: none, xon-xoff, rts-cts, or esc-b (HPGL polling)");
   plot->add_flag("--dry-run", a->dry_run, "plan and estimate only; nothing is sent");
@@ -326,10 +349,12 @@ void add_plot_commands(CLI::App& app) {
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode\n"
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode --resume   # after a failure\n"
       "  burin plot scene.json --machine hp7475a --port /dev/ttyUSB0 --flow esc-b\n"
+      "  burin plot scene.json --port /dev/ttyUSB0 --rx-buffer 120 --stall-timeout 3\n"
       "While plotting: space pauses (feed hold) and resumes, q or Ctrl-C aborts (hold, soft\n"
       "reset, pen up). Without a terminal: SIGINT/SIGTERM abort, SIGTSTP or SIGUSR1 pause,\n"
-      "SIGCONT or SIGUSR2 resume. Exit codes: 0 done, 1 bad input, 3 link failure, 4 device\n"
-      "error or alarm, 130 aborted. The journal records acknowledged lines and their marks.");
+      "SIGCONT or SIGUSR2 resume. Exit codes: 0 done, 1 bad input, 3 link failure or stall\n"
+      "(lines never acknowledged: bytes lost), 4 device error or alarm, 130 aborted. The journal "
+      "records acknowledged lines and their marks.");
   plot->callback([a] { run_plot(*a); });
 
   CLI::App* ports = app.add_subcommand("ports", "list serial ports with description and USB ids");

@@ -68,14 +68,17 @@ void run_preview(const PreviewArgs& a) {
 }
 
 struct SimArgs {
-  std::string machine;
+  std::string machine, flow;  // flow: the device's handshake, over the profile's
   sim::EmulatorOptions options;
   double exit_after_idle = 0;  // s, 0 = until a signal
   bool quiet = false;
 };
 
 void run_sim(const SimArgs& a) {
-  const MachineProfile machine = load_machine_profile(a.machine);
+  MachineProfile machine = load_machine_profile(a.machine);
+  if (a.flow == "xon-xoff") machine.flow_control = FlowControl::xon_xoff;
+  if (a.flow == "rts-cts") machine.flow_control = FlowControl::rts_cts;
+  if (a.flow == "none") machine.flow_control = FlowControl::none;
   // Signals are taken synchronously here; the device thread inherits the blocked mask.
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
@@ -110,10 +113,10 @@ void run_sim(const SimArgs& a) {
   const sim::EmulatorStats s = emulator->stats();
   if (!a.quiet)
     std::fprintf(stderr,
-                 "burin sim: %ld lines, %ld moves, %ld bytes lost to RX overflow, %ld planner "
-                 "underruns, %ld errors, %ld alarms, %ld resets\n",
-                 s.lines_received, s.moves_executed, s.bytes_lost, s.planner_underruns,
-                 s.errors_sent, s.alarms, s.resets);
+                 "burin sim: %ld lines, %ld moves, %ld bytes lost to RX overflow, %ld dropped "
+                 "(--lose-byte-at), %ld planner underruns, %ld errors, %ld alarms, %ld resets\n",
+                 s.lines_received, s.moves_executed, s.bytes_lost, s.bytes_dropped,
+                 s.planner_underruns, s.errors_sent, s.alarms, s.resets);
 }
 
 }  // namespace
@@ -168,6 +171,12 @@ void add_sim_commands(CLI::App& app) {
   simc->add_option("--alarm-code", o.faults.alarm_code, "GRBL alarm number for --alarm-at (1)");
   simc->add_option("--reset-at", o.faults.reset_at, "device resets (power glitch) at line N");
   simc->add_option("--garble-at", o.faults.garble_at, "corrupt the answer to line N");
+  simc->add_option("--lose-byte-at", o.faults.lose_byte_at,
+                   "silently drop the N-th byte bound for the RX buffer (overrun, line noise)")
+      ->check(CLI::Range(0L, 1L << 40));
+  simc->add_option("--flow", sim_args->flow,
+                   "HPGL: the plotter's handshake over the profile's: none, xon-xoff, rts-cts")
+      ->check(CLI::IsMember({"none", "xon-xoff", "rts-cts"}));
   simc->add_option("--latency", o.faults.latency_ms, "every answer leaves MS milliseconds late")
       ->check(CLI::Range(0, 60000));
   simc->add_option("--exit-after-idle", sim_args->exit_after_idle,
@@ -175,11 +184,15 @@ void add_sim_commands(CLI::App& app) {
   simc->add_flag("-q,--quiet", sim_args->quiet, "no messages on stderr");
   simc->footer(
       "Prints the device path (first line of stdout), then runs until SIGINT/SIGTERM and\n"
-      "writes the --png and --log files. Line numbers count received lines, from 1.\n"
+      "writes the --png and --log files. Line numbers count received lines, from 1; byte\n"
+      "numbers (--lose-byte-at) count bytes bound for the RX buffer, from 1 (realtime\n"
+      "commands and ESC . instructions not counted).\n"
       "Examples:\n"
       "  burin sim --machine generic-grbl-servo --link /tmp/plotter --png drawn.png\n"
       "  burin sim --machine hp7475a --baud 9600 --log moves.log\n"
-      "  burin sim --machine generic-grbl-servo --speed 0 --error-at 12 --exit-after-idle 2");
+      "  burin sim --machine generic-grbl-servo --speed 0 --error-at 12 --exit-after-idle 2\n"
+      "  burin sim --machine generic-grbl-servo --speed 0 --lose-byte-at 500   # one byte lost\n"
+      "  burin sim --machine roland-dxy1300 --flow xon-xoff --link /tmp/plotter");
   simc->callback([sim_args] { run_sim(*sim_args); });
 }
 

@@ -187,6 +187,7 @@ void read_machine(TableReader& r, MachineProfile& m) {
             {"xon-xoff", FlowControl::xon_xoff},
             {"rts-cts", FlowControl::rts_cts}});
   r.integer("rx_buffer", m.rx_buffer, 16, 1 << 20);
+  r.integer("rx_budget", m.rx_budget, 0, 1 << 20);
   double velocity = m.hpgl_velocity;
   r.number("hpgl_velocity", kVelocityCm, velocity, 1, 1000);
   m.hpgl_velocity = static_cast<int>(std::lround(velocity));

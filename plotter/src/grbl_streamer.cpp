@@ -100,6 +100,8 @@ class GrblSession : detail::SessionBase {
             std::to_string(rx_) + " bytes");
       if (line == "ok" || starts_with(line, "error:")) break;
     }
+    budget_ = opt_.rx_budget > 0 ? opt_.rx_budget : std::max(1, rx_ - 1);
+    log("keeping at most " + std::to_string(budget_) + " bytes in flight");
     if (locked_)
       return stop(StreamStatus::alarm,
                   "the device is in alarm lock after reset; home it ($H) or unlock it ($X) "
@@ -128,7 +130,7 @@ class GrblSession : detail::SessionBase {
         const std::size_t len = queue_[next].text.size() + 1;
         const bool room = opt_.protocol == GrblProtocol::send_response
                               ? inflight_.empty()
-                              : inflight_.empty() || inflight_bytes_ + len <= std::size_t(rx_);
+                              : inflight_.empty() || inflight_bytes_ + len <= std::size_t(budget_);
         if (!room) break;
         batch += queue_[next].text;
         batch += '\n';
@@ -159,7 +161,26 @@ class GrblSession : detail::SessionBase {
       return stop(StreamStatus::no_response,
                   "no reply from the device for " + std::to_string(opt_.dead_link_ms) +
                       " ms despite status polls: the link is dead" + where());
-    return true;
+    return check_stall();
+  }
+
+  // Lines outstanding while the device says it is not moving: it never received them whole
+  // (a lost byte leaves a line unterminated, or merges two). No ok will ever come, so waiting
+  // on would hold the pen on the paper forever. A dwell in flight may keep it still that long.
+  bool check_stall() {
+    if (inflight_.empty() || still_since_ == Clock::time_point{}) return true;
+    double dwell_ms = 0;
+    for (const std::size_t i : inflight_) dwell_ms += grbl_dwell_seconds(queue_[i].text) * 1000;
+    const long still_ms = ms_since(still_since_);
+    if (still_ms <= opt_.stall_ms + static_cast<long>(dwell_ms)) return true;
+    stop(StreamStatus::stalled,
+         std::to_string(inflight_.size()) + " line" + (inflight_.size() == 1 ? " was" : "s were") +
+             " sent but never acknowledged" + where() + ", and the device has reported " + state_ +
+             " without moving for " + std::to_string(still_ms) +
+             " ms: bytes were probably lost on the link (noise, or an RX overrun; try a "
+             "smaller --rx-buffer)");
+    halt();
+    return false;
   }
 
   std::string where() const {
@@ -169,6 +190,7 @@ class GrblSession : detail::SessionBase {
   }
 
   void acknowledge() {
+    still_since_ = {};
     const Outgoing& o = queue_[inflight_.front()];
     inflight_bytes_ -= o.text.size() + 1;
     inflight_.pop_front();
@@ -227,6 +249,7 @@ class GrblSession : detail::SessionBase {
 
   bool on_error(int code) {
     if (inflight_.empty()) return true;
+    still_since_ = {};
     const Outgoing& o = queue_[inflight_.front()];
     const std::string text = o.text;
     const long index = o.job_index;
@@ -262,9 +285,23 @@ class GrblSession : detail::SessionBase {
     // Bf:<free planner blocks>,<free rx bytes>: an idle device with a free planner has
     // executed everything it acknowledged.
     const std::size_t bf = line.find("Bf:");
-    if (bf != std::string::npos && starts_with(state_, "Idle") &&
-        std::atoi(line.c_str() + bf + 3) >= blocks_)
+    const bool planner_empty =
+        bf != std::string::npos && std::atoi(line.c_str() + bf + 3) >= blocks_;
+    if (planner_empty && starts_with(state_, "Idle"))
       update_counts(report_.lines_acked, report_.lines_acked);
+    // Not moving: Idle, or (where Bf: is reported) an empty planner at an unchanged position.
+    const std::string mpos = field(line, "MPos:");
+    const bool still = state_ == "Idle" || (planner_empty && !mpos.empty() && mpos == last_mpos_);
+    last_mpos_ = mpos;
+    if (!still) still_since_ = {};
+    if (still && still_since_ == Clock::time_point{}) still_since_ = Clock::now();
+  }
+
+  static std::string field(const std::string& status, const char* name) {
+    const std::size_t at = status.find(name);
+    if (at == std::string::npos) return "";
+    const std::size_t from = at + std::char_traits<char>::length(name);
+    return status.substr(from, status.find_first_of("|>", from) - from);
   }
 
   // --- control --------------------------------------------------------------------------
@@ -285,7 +322,8 @@ class GrblSession : detail::SessionBase {
         paused_ = program_hold_ = false;
         return send("~");
       case ControlRequest::abort:
-        stop(StreamStatus::aborted, "aborted by the user" + where());
+        // The status description says "aborted by the user"; the message adds where and how.
+        stop(StreamStatus::aborted, "job stopped" + where());
         halt();
         return false;
       case ControlRequest::toggle:
@@ -358,6 +396,9 @@ class GrblSession : detail::SessionBase {
   const GrblOptions& opt_;
   ReplyReader reader_;
   int rx_, blocks_;
+  int budget_ = 127;                 // bytes kept in flight at most (character counting)
+  std::string last_mpos_;            // MPos of the last status report
+  Clock::time_point still_since_{};  // first of the current run of "not moving" reports
   bool locked_ = false, paused_ = false, program_hold_ = false;
   std::string state_;
   std::vector<Outgoing> queue_;
@@ -387,6 +428,16 @@ bool grbl_line_synchronises(const std::string& line) {
   // simulator, so they are not trusted: the writers follow every pen lift with a G4 dwell.
   return word("G4") || word("G04") || word("M0") || word("M00") || word("M1") || word("M01") ||
          word("M2") || word("M02") || word("M30");
+}
+
+double grbl_dwell_seconds(const std::string& line) {
+  std::string up;
+  for (const char c : line)
+    if (c != ' ') up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const std::size_t g4 = up.find("G4");
+  if (g4 == std::string::npos) return 0;
+  const std::size_t p = up.find('P', g4);
+  return p == std::string::npos ? 0 : std::max(0.0, std::atof(up.c_str() + p + 1));
 }
 
 bool parse_grbl_opt(const std::string& line, int* blocks, int* rx) {

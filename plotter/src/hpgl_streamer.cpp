@@ -15,7 +15,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kWriteSliceMs = 200;  // a write waits for XON in slices, checking the controls
+constexpr int kWriteSliceMs = 200;    // a write waits for XON in slices, checking the controls
+constexpr int kSpacePollPauseMs = 5;  // between ESC.B polls while the buffer is full
 
 long ms_since(Clock::time_point t) {
   return static_cast<long>(
@@ -61,6 +62,7 @@ class HpglSession : detail::SessionBase {
     const int timeout =
         opt_.flow == HpglFlow::esc_b_polling ? opt_.reply_timeout_ms : opt_.xoff_reply_timeout_ms;
     const PortStatus w = port_.write(instruction, timeout);
+    if (w == PortStatus::timeout) return held_off(timeout);
     if (w != PortStatus::ok) return port_failed(w);
     std::string line;
     const PortStatus r = reader_.next_line(timeout, &line);
@@ -82,6 +84,8 @@ class HpglSession : detail::SessionBase {
   // what it has consumed is what we wrote then minus what still sits in its buffer.
   bool query_space(long* free_bytes) {
     if (!query("\x1b.B", free_bytes)) return false;
+    if (*free_bytes != last_free_ || last_change_ == Clock::time_point{})
+      last_change_ = Clock::now();
     last_free_ = *free_bytes;
     if (total_space_ > 0) {
       const long used = std::max(0L, total_space_ - *free_bytes);
@@ -140,6 +144,19 @@ class HpglSession : detail::SessionBase {
     return true;
   }
 
+  // The plotter answers ESC.B but its buffer has not moved for the stall bound: it is stuck
+  // on an instruction that never ends (a lost byte took its terminator) or has stopped.
+  bool stalled() {
+    const long still_ms = ms_since(last_change_);
+    if (last_free_ >= total_space_ || still_ms <= opt_.stall_ms) return false;
+    return !stop(StreamStatus::stalled,
+                 "the plotter's buffer has held " + std::to_string(total_space_ - last_free_) +
+                     " bytes without consuming any for " + std::to_string(still_ms) + " ms (" +
+                     std::to_string(report_.lines_total - report_.lines_acked) +
+                     " lines not consumed): bytes were probably lost on the link and an "
+                     "instruction waits for its terminator");
+  }
+
   bool wait_until_empty(int timeout_ms) {
     if (!accounting_) return true;
     const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
@@ -147,11 +164,31 @@ class HpglSession : detail::SessionBase {
       long free_bytes = 0;
       if (!query_space(&free_bytes)) return false;
       if (free_bytes >= total_space_) return true;
+      if (stalled()) return abandon();
       if (Clock::now() > deadline)
-        return stop(StreamStatus::no_response, "the plotter's buffer did not drain");
+        return stop(StreamStatus::no_response, "the plotter's buffer did not drain within " +
+                                                   std::to_string(timeout_ms) + " ms");
       if (!poll_controls()) return false;
       reader_.pump(std::min(50, opt_.query_period_ms));  // pause between polls
     }
+  }
+
+  // Our output has been stopped by the plotter's handshake (XOFF / CTS low) for `ms`.
+  bool held_off(int ms) {
+    stop(StreamStatus::stalled, "the plotter has held our output (XOFF / CTS low) for " +
+                                    std::to_string(ms) + " ms with " +
+                                    std::to_string(report_.lines_total - report_.lines_acked) +
+                                    " lines not consumed: it stopped consuming the job");
+    return abandon();
+  }
+
+  // A stalled plotter: discard what it holds and lift the pen, as an abort does.
+  bool abandon() {
+    port_.flush();
+    port_.write("\x1b.K", 1000);
+    port_.write("PU;\n", 1000);
+    report_.message += "; plotter buffer discarded (ESC.K), pen lifted";
+    return false;
   }
 
   bool send_setup() {
@@ -174,21 +211,28 @@ class HpglSession : detail::SessionBase {
       while (last_free_ - static_cast<long>(written_ - last_query_written_) < need) {
         long free_bytes = 0;
         if (!query_space(&free_bytes)) return false;
-        if (free_bytes < need && !poll_controls()) return false;
+        if (free_bytes >= need) continue;
+        if (stalled()) return abandon();
+        if (!poll_controls()) return false;
+        reader_.pump(kSpacePollPauseMs);
       }
     }
     // With XON/XOFF or RTS/CTS a write can wait a long time (the plotter is drawing): wait in
     // slices so pause and abort stay responsive; a hang-up ends the wait at once.
     std::size_t done = 0;
+    auto blocked_since = Clock::now();
     while (done < o.bytes.size()) {
       const PortStatus w = port_.write(std::string_view(o.bytes).substr(done, 1), kWriteSliceMs);
       if (w == PortStatus::ok) {
         ++done;
         ++written_;
         if (o.job_index >= 0) ++report_.bytes_sent;
+        blocked_since = Clock::now();
         continue;
       }
       if (w != PortStatus::timeout) return port_failed(w);
+      if (ms_since(blocked_since) > opt_.xoff_reply_timeout_ms)
+        return held_off(opt_.xoff_reply_timeout_ms);
       if (!poll_controls()) return false;
     }
     return true;
@@ -227,11 +271,8 @@ class HpglSession : detail::SessionBase {
       if (r == ControlRequest::resume) paused_ = false;
       if (r == ControlRequest::toggle) paused_ = !paused_;
       if (r == ControlRequest::abort) {
-        port_.flush();
-        port_.write("\x1b.K", 1000);
-        port_.write("PU;\n", 1000);
-        return stop(StreamStatus::aborted,
-                    "aborted by the user; plotter buffer discarded (ESC.K), pen lifted");
+        stop(StreamStatus::aborted, "job stopped");
+        return abandon();
       }
       if (!paused_) return true;
       const PortStatus s = reader_.pump(100);
@@ -247,6 +288,7 @@ class HpglSession : detail::SessionBase {
   std::size_t last_query_written_ = 0;  // written_ when the last query went out
   long total_space_ = 0;                // device buffer size (ESC.B on an empty buffer)
   long last_free_ = 0;                  // last ESC.B answer
+  Clock::time_point last_change_{};     // when an ESC.B answer last differed from the one before
   bool accounting_ = true, paused_ = false;
 };
 

@@ -16,6 +16,7 @@ constexpr TextRow<StreamStatus> kTexts[] = {
     {StreamStatus::aborted, "aborted by the user"},
     {StreamStatus::connect_failed, "could not connect to the device"},
     {StreamStatus::port_error, "serial port failure"},
+    {StreamStatus::stalled, "the device stopped consuming the job"},
 };
 }  // namespace
 

@@ -26,6 +26,13 @@ void Device::record(const Block& b) {
   if (executed_move_of(b, m)) executed_.push_back(m);
 }
 
+bool Device::lose_byte(double now) {
+  if (++rx_bytes_seen_ != faults_.lose_byte_at) return false;
+  ++stats_.bytes_dropped;
+  stats_.dropped_at = now;
+  return true;
+}
+
 std::string Device::garble(const std::string& text) {
   // Flipped bits in the payload, line terminators intact: the host sees a line it cannot parse.
   std::string g;

@@ -50,12 +50,17 @@ struct Emulator::Impl {
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  // The host's tty honours XON/XOFF in its driver: after our XOFF its UART stops sending, so
-  // what it already wrote stays "in its buffer" — we model that by not reading.
+  // The host's tty honours XON/XOFF (IXON) or RTS/CTS (CRTSCTS) in its driver: after our
+  // XOFF, or with CTS low, its UART stops sending, so what it already wrote stays "in its
+  // buffer" — we model that by not reading. A pty has no modem lines; the host's CRTSCTS flag
+  // is kept on it, which is all the model needs. A host set to another handshake is not
+  // stopped: its bytes overflow the device, as on a real miswired link.
   bool host_stopped() const {
     if (!device->holding_off()) return false;
     termios t{};
-    return tcgetattr(master, &t) == 0 && (t.c_iflag & IXON) != 0;
+    if (tcgetattr(master, &t) != 0) return false;
+    if (profile.flow_control == FlowControl::rts_cts) return (t.c_cflag & CRTSCTS) != 0;
+    return (t.c_iflag & IXON) != 0;
   }
   void tick();
   void run() {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 
 namespace burin::sim {
 
@@ -28,6 +30,7 @@ std::string squeeze_upper(const std::string& s) {
 
 GrblDevice::GrblDevice(const MachineProfile& profile, const Faults& faults, double speed)
     : Device(profile, faults, speed),
+      settings_(profile_),
       gcode_(profile_),
       planner_(MotionSettings{kPlannerBlocks, profile.acceleration, profile.junction_deviation, 1,
                               speed}),
@@ -45,7 +48,7 @@ void GrblDevice::receive(std::string_view bytes, double now) {
       realtime(c, now);
       continue;
     }
-    if (stats_.link_dropped) continue;
+    if (stats_.link_dropped || lose_byte(now)) continue;
     if (static_cast<int>(rx_.size()) >= rx_capacity_) {
       ++stats_.bytes_lost;  // the ISR finds the ring full: the byte is gone
       continue;
@@ -62,9 +65,14 @@ void GrblDevice::realtime(char c, double now) {
       send(status_report() + "\r\n", now);
       break;
     case '!':
-      if (state_ == State::idle) planner_.set_hold(true);
+      // protocol.c, protocol_exec_rt_system(): a feed hold in Idle goes straight to Hold:0
+      // (suspend complete); in Alarm it is ignored.
+      if (state_ != State::idle) break;
+      planner_.set_hold(true);
+      if (planner_.empty()) held_idle_ = true;
       break;
     case '~':
+      held_idle_ = false;
       planner_.set_hold(false);
       if (pause_ == Pause::paused) pause_ = Pause::resumed;
       break;
@@ -85,6 +93,7 @@ void GrblDevice::soft_reset(double now, bool power_glitch) {
   }
   planner_.clear([this](const Block& b) { record(b); });
   planner_.set_hold(false);
+  held_idle_ = false;
   pause_ = Pause::none;
   rx_.clear();
   line_.clear();
@@ -254,47 +263,7 @@ void GrblDevice::system_command(const std::string& cmd, double now) {
     reply("[HLP:$$ $G $I $N $x=val $X $H ~ ! ? ctrl-x]");
   } else if (cmd == "$$") {
     if (busy) return error(GrblStatus::idle_error);
-    const MachineProfile& p = profile_;
-    const std::pair<int, double> settings[] = {
-        {0, 10},
-        {1, 25},
-        {2, 0},
-        {3, 0},
-        {4, 0},
-        {5, 0},
-        {6, 0},
-        {10, 1},
-        {11, p.junction_deviation},
-        {12, 0.002},
-        {13, 0},
-        {20, 1},
-        {21, 0},
-        {22, 1},
-        {23, 0},
-        {24, 25},
-        {25, 500},
-        {26, 250},
-        {27, 1},
-        {30, static_cast<double>(std::max(p.servo_down, p.servo_up))},
-        {31, 0},
-        {32, 0},
-        {100, 80},
-        {101, 80},
-        {102, 80},
-        {110, p.travel_feed},
-        {111, p.travel_feed},
-        {112, p.z_feed},
-        {120, p.acceleration},
-        {121, p.acceleration},
-        {122, p.acceleration},
-        {130, p.travel_x},
-        {131, p.travel_y},
-        {132, 50}};
-    for (const auto& [key, value] : settings) {
-      char b[48];
-      std::snprintf(b, sizeof b, "$%d=%g", key, value);
-      reply(b);
-    }
+    for (const std::string& l : settings_.listing()) reply(l);
   } else if (cmd == "$I") {
     reply("[VER:1.1h.20190825:" + profile_.name + "]");
     reply("[OPT:V," + std::to_string(kPlannerBlocks) + "," + std::to_string(rx_capacity_) + "]");
@@ -317,31 +286,85 @@ void GrblDevice::system_command(const std::string& cmd, double now) {
     state_ = State::idle;
   } else if (cmd.size() > 1 && std::isdigit(static_cast<unsigned char>(cmd[1])) &&
              cmd.find('=') != std::string::npos) {
-    // $n=value: accepted and forgotten (the profile is the source of truth).
+    // $n=value (settings.c): stored, listed by $$, and used by the motion model.
+    if (busy) return error(GrblStatus::idle_error);
     const std::string value = cmd.substr(cmd.find('=') + 1);
     char* end = nullptr;
-    std::strtod(value.c_str(), &end);
+    const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') return error(GrblStatus::bad_number_format);
+    const int number = std::atoi(cmd.c_str() + 1);
+    const GrblStatus stored = settings_.store(number, v);
+    if (stored != GrblStatus::ok) return error(stored);
+    apply_setting(number, settings_.value(number));
   } else {
     return error(GrblStatus::invalid_statement);
   }
   answer("ok", now);
 }
 
-std::string GrblDevice::status_report() const {
+// report.c, report_realtime_status(): state, MPos or WPos after $10 bit 0, Bf: after $10
+// bit 1, FS: always; WCO: and Ov: on refresh counters (every 10 reports idle, 30 / 20 busy).
+std::string GrblDevice::status_report() {
   const char* state = "Idle";
   if (state_ != State::idle)
     state = "Alarm";
-  else if (pause_ == Pause::paused || (planner_.held() && !planner_.empty()))
+  else if (pause_ == Pause::paused || held_idle_ || (planner_.held() && !planner_.empty()))
     state = "Hold:0";
   else if (!planner_.empty())
     state = "Run";
-  const Vec3 p = planner_.position();
+  const bool busy = std::string_view(state) != "Idle" && std::string_view(state) != "Alarm";
+  const int mask = static_cast<int>(settings_.value(10));
+  const Vec3 p = planner_.position();  // no work offsets simulated: WCO is 0, WPos = MPos
+  std::string r = std::string("<") + state + ((mask & 1) ? "|MPos:" : "|WPos:") + fmt3(p.x) + "," +
+                  fmt3(p.y) + "," + fmt3(p.z);
+  if (mask & 2)
+    r += "|Bf:" + std::to_string(kPlannerBlocks - static_cast<int>(planner_.size())) + "," +
+         std::to_string(rx_free());
   char fs[64];
   std::snprintf(fs, sizeof fs, "|FS:%g,%d", planner_.feed_now(),
                 gcode_.spindle_on() ? gcode_.spindle_s() : 0);
-  return std::string("<") + state + "|MPos:" + fmt3(p.x) + "," + fmt3(p.y) + "," + fmt3(p.z) + fs +
-         ">";
+  r += fs;
+  if (wco_counter_ > 0) {
+    --wco_counter_;
+  } else {
+    wco_counter_ = busy ? 29 : 9;
+    if (ovr_counter_ == 0) ovr_counter_ = 1;  // Ov follows on the next report
+    r += "|WCO:0.000,0.000,0.000";
+  }
+  if (ovr_counter_ > 0) {
+    --ovr_counter_;
+  } else {
+    ovr_counter_ = busy ? 19 : 9;
+    r += "|Ov:100,100,100";
+  }
+  return r + ">";
+}
+
+void GrblDevice::apply_setting(int number, double value) {
+  // One max rate and one acceleration for X and Y in the model: the lower of the two.
+  switch (number) {
+    case 11:
+    case 120:
+    case 121:
+      planner_.set_limits(std::min(settings_.value(120), settings_.value(121)),
+                          settings_.value(11));
+      break;
+    case 110:
+    case 111:
+      profile_.travel_feed = std::min(settings_.value(110), settings_.value(111));
+      break;
+    case 112:
+      profile_.z_feed = value;
+      break;
+    case 130:
+      profile_.travel_x = value;
+      break;
+    case 131:
+      profile_.travel_y = value;
+      break;
+    default:
+      break;
+  }
 }
 
 bool GrblDevice::idle() const {

@@ -6,6 +6,7 @@
 
 #include "burin/sim/device.hpp"
 #include "burin/sim/gcode_interpreter.hpp"
+#include "grbl_settings.hpp"
 #include "motion_queue.hpp"
 
 namespace burin::sim {
@@ -31,9 +32,11 @@ class GrblDevice : public Device {
   void execute_line(const std::string& line, double now);
   void system_command(const std::string& line, double now);
   void answer(const std::string& text, double now);  // a line's answer (garble applies)
-  std::string status_report() const;
+  std::string status_report();  // advances the WCO / Ov refresh counters (report.c)
+  void apply_setting(int number, double value);  // a stored $n the model uses
   bool within_travel(const Vec3& p) const;
 
+  GrblSettings settings_;
   GcodeInterpreter gcode_;
   MotionQueue planner_;
   std::string rx_;  // serial RX ring buffer contents
@@ -50,6 +53,8 @@ class GrblDevice : public Device {
   bool had_blocks_ = false;  // planner was non-empty at the last parser pass
   bool starving_ = false;    // planner ran dry while the host had sent no further line
   double now_ = 0;
+  bool held_idle_ = false;  // '!' while Idle: Hold:0 with nothing to stop (protocol.c)
+  int wco_counter_ = 0, ovr_counter_ = 0;  // status reports until WCO / Ov are sent again
 };
 
 }  // namespace burin::sim

@@ -66,6 +66,7 @@ void HpglDevice::receive(std::string_view bytes, double now) {
       continue;
     }
     if (c == kXon || c == kXoff || stats_.link_dropped) continue;  // host flow control bytes
+    if (lose_byte(now)) continue;
     if (static_cast<int>(buffer_.size()) >= capacity_) {
       ++stats_.bytes_lost;
       io_error_ = static_cast<int>(HpglIoError::buffer_overflow);
@@ -127,17 +128,21 @@ void HpglDevice::device_control(char op, const std::string& /*params*/, double n
   }
 }
 
+// The handshake the plotter is set to (the profile's flow_control): XON/XOFF bytes on the
+// wire, or the hardware line (CTS at the host) dropped and raised. Either way the host's
+// driver stops sending; the emulator models that by not reading the pty (emulator.cpp).
 void HpglDevice::flow_control(double now) {
-  if (profile_.flow_control != FlowControl::xon_xoff) return;
-  if (!xoff_ && rx_free() < xoff_level_) {
-    xoff_ = true;
-    ++stats_.xoff_sent;
-    send(std::string(1, kXoff), now);
-  } else if (xoff_ && rx_free() >= xon_level_) {
-    xoff_ = false;
-    ++stats_.xon_sent;
-    send(std::string(1, kXon), now);
+  if (profile_.flow_control == FlowControl::none) return;
+  const bool stop = !hold_ && rx_free() < xoff_level_;
+  const bool go = hold_ && rx_free() >= xon_level_;
+  if (!stop && !go) return;
+  hold_ = stop;
+  if (profile_.flow_control == FlowControl::rts_cts) {
+    if (stop) ++stats_.cts_dropped;
+    return;
   }
+  ++(stop ? stats_.xoff_sent : stats_.xon_sent);
+  send(std::string(1, stop ? kXoff : kXon), now);
 }
 
 void HpglDevice::end_line() {

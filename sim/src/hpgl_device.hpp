@@ -1,5 +1,6 @@
-// HP 7475A as a serial device: 1024-byte buffer, XON/XOFF, ESC . device-control instructions
-// answered out of band with the true buffer state, one instruction executed at a time.
+// HP 7475A as a serial device: 1024-byte buffer, XON/XOFF or RTS/CTS handshake, ESC .
+// device-control instructions answered out of band with the true buffer state, one instruction
+// executed at a time.
 #pragma once
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ class HpglDevice : public Device {
   void receive(std::string_view bytes, double now) override;
   void advance(double now) override;
   bool idle() const override;
-  bool holding_off() const override { return xoff_; }
+  bool holding_off() const override { return hold_; }
   int rx_free() const override { return capacity_ - static_cast<int>(buffer_.size()); }
 
  private:
@@ -40,8 +41,8 @@ class HpglDevice : public Device {
   MotionQueue motion_;
   std::string buffer_;  // HP-GL bytes not yet taken by the interpreter
   int capacity_;
-  int xoff_level_, xon_level_;  // free bytes below which XOFF goes out / above which XON
-  bool xoff_ = false;
+  int xoff_level_, xon_level_;  // free bytes below which the host is stopped / above: goes on
+  bool hold_ = false;           // the handshake tells the host to stop (XOFF sent / CTS low)
   // ESC . parsing: 0 none, 1 got ESC, 2 got ESC ., 3 reading parameters of op_
   int esc_state_ = 0;
   char esc_op_ = 0;

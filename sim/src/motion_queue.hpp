@@ -30,6 +30,11 @@ class MotionQueue {
   // Drops every queued block; `done` gets the executing one cut at its current position.
   void clear(const std::function<void(const Block&)>& done);
   void set_hold(bool hold) { hold_ = hold; }
+  // GRBL $120/$121 and $11 changed: blocks timed from now on use them.
+  void set_limits(double acceleration, double junction_deviation) {
+    s_.acceleration = acceleration;
+    s_.junction_deviation = junction_deviation;
+  }
   bool held() const { return hold_; }
   Vec3 position() const;    // current interpolated machine position
   double feed_now() const;  // mm/min of the executing block, 0 when stopped

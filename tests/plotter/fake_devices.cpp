@@ -171,7 +171,7 @@ void FakeHpgl::run() {
   long lines = 0;
   int error = 0;
   bool stopped = false;  // we sent XOFF
-  long total_read = 0, arrived_at_stop = 0;
+  long total_read = 0, arrived_at_stop = 0, consumed_total = 0;
   auto next = Clock::now();
   const int fd = pty_.master();
   while (!stop_) {
@@ -215,6 +215,8 @@ void FakeHpgl::run() {
     }
     const auto now = Clock::now();
     while (!buffer.empty() && now >= next) {
+      if (cfg_.stop_consuming_after > 0 && consumed_total >= cfg_.stop_consuming_after) break;
+      ++consumed_total;
       const char c = buffer[0];
       buffer.erase(0, 1);
       next += std::chrono::microseconds(cfg_.byte_us);

@@ -56,9 +56,19 @@ TEST(GrblStreamer, CharacterCountingFillsButNeverOverrunsTheRxBuffer) {
   EXPECT_EQ(job_part(device.executed()), texts(lines));
   EXPECT_EQ(r.lines_acked, lines.size());
   EXPECT_EQ(r.lines_certain, lines.size());
-  EXPECT_LE(device.max_rx_fill(), 128);
+  EXPECT_LE(device.max_rx_fill(), 127) << "the budget is $I's 128 minus one";
   EXPECT_GT(device.max_rx_fill(), 90);  // several lines in flight: really counting
   EXPECT_EQ(r.rx_buffer, 128u);
+}
+
+TEST(GrblStreamer, RxBudgetOverridesWhatDollarIReports) {
+  FakeGrbl device({.line_ms = 1});
+  const auto lines = job(200);
+  const bp::StreamReport r = stream(device, lines, {.rx_budget = 60});
+  ASSERT_EQ(r.status, bp::StreamStatus::ok) << r.message;
+  EXPECT_EQ(job_part(device.executed()), texts(lines));
+  EXPECT_LE(device.max_rx_fill(), 60);
+  EXPECT_GT(device.max_rx_fill(), 40);
 }
 
 TEST(GrblStreamer, RxSizeComesFromDollarI) {

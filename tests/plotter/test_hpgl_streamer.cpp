@@ -1,6 +1,9 @@
 // HPGL streaming: ESC.B polling and XON/XOFF, ESC.E checks, against a device on a real pty.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include "burin/plotter/hpgl_streamer.hpp"
 #include "fake_devices.hpp"
 
@@ -102,4 +105,28 @@ TEST(HpglStreamer, EscBPollingNeedsAnAnswer) {
 TEST(HpglStreamer, IoErrorTable) {
   EXPECT_STREQ(bp::hpgl_io_error_description(16), "input buffer has overflowed");
   EXPECT_STREQ(bp::hpgl_io_error_description(99), "unknown I/O error");
+}
+
+// A plotter that answers ESC.B but stops consuming (its last instruction never terminated):
+// burin must end with "stalled" within the bound, not wait for the 10 min completion timeout.
+// Polling waits for room or for the drain; with XON/XOFF the plotter's XOFF holds our write.
+TEST(HpglStreamer, APlotterThatStopsConsumingEndsAsStalledWithinTheBound) {
+  const auto lines = hpgl_job(60);
+  for (const bool xon_xoff : {false, true}) {
+    SCOPED_TRACE(xon_xoff ? "xon-xoff" : "esc-b polling");
+    FakeHpgl device(
+        {.buffer = 256, .byte_us = 100, .xon_xoff = xon_xoff, .stop_consuming_after = 700});
+    const auto t0 = std::chrono::steady_clock::now();
+    const bp::StreamReport r =
+        stream(device, lines, xon_xoff ? bp::PortFlow::xon_xoff : bp::PortFlow::none,
+               {.flow = xon_xoff ? bp::HpglFlow::port_flow_control : bp::HpglFlow::esc_b_polling,
+                .xoff_reply_timeout_ms = 1500,
+                .stall_ms = 1000});
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, bp::StreamStatus::stalled) << r.message;
+    EXPECT_LT(s, 1.5 + 2.0) << "bounded by the stall time (plus the XOFF write bound)";
+    EXPECT_LT(r.lines_acked, lines.size());
+    std::printf("%s: stalled after %.2f s: %s\n", xon_xoff ? "xon-xoff" : "esc-b", s,
+                r.message.c_str());
+  }
 }

@@ -2,7 +2,6 @@
 // the simulator (burin::sim::Emulator on a pty, in this process), with the simulator's fault
 // injections. Drawings are compared as rasters (IoU) and, for resume, move by move from the
 // simulator's executed-move log.
-#include <cairo/cairo.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -18,10 +17,12 @@
 #include "burin/sim/emulator.hpp"
 #include "burin/sim/move_log.hpp"
 #include "burin/sim/raster.hpp"
+#include "png_ink.hpp"
 #include "run_burin.hpp"
 
 namespace {
 
+using burin::test::png_ink;
 using burin::test::run_burin;
 using burin::test::RunResult;
 using burin::test::TempDir;
@@ -74,25 +75,6 @@ double iou(const burin::MachineProfile& m, const std::vector<burin::sim::LoggedM
   for (const auto& x : a) ra.draw(1, x.from, x.to);
   for (const auto& x : b) rb.draw(1, x.from, x.to);
   return burin::sim::ink_iou(ra, rb);
-}
-
-std::vector<std::uint8_t> png_ink(const std::string& path, int* w, int* h) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << path;
-  cairo_surface_flush(s);
-  *w = cairo_image_surface_get_width(s);
-  *h = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  std::vector<std::uint8_t> ink(std::size_t(*w) * std::size_t(*h), 0);
-  for (int y = 0; data && y < *h; ++y)
-    for (int x = 0; x < *w; ++x) {
-      const unsigned char* p = data + y * stride + 4 * x;  // ARGB32 / RGB24, 8 bits a channel
-      ink[std::size_t(y) * std::size_t(*w) + std::size_t(x)] =
-          p[0] < 128 || p[1] < 128 || p[2] < 128;
-    }
-  cairo_surface_destroy(s);
-  return ink;
 }
 
 // Mark of each job line, from the journal's "m first count mark" records.
@@ -310,6 +292,8 @@ TEST_F(PlotE2E, SigintAbortsAndResumeCompletes) {
   a->stop();
   ASSERT_EQ(r1.exit_code, 130) << r1.err;
   EXPECT_TRUE(contains(r1.err, "aborted by the user")) << r1.err;
+  EXPECT_EQ(r1.err.find("aborted by the user"), r1.err.rfind("aborted by the user"))
+      << "said once: " << r1.err;
   EXPECT_TRUE(contains(r1.err, "pen lifted")) << r1.err;
   EXPECT_GE(iou(grbl_, resume_and_merge(d), ref), 0.99);
 }
@@ -342,4 +326,146 @@ TEST_F(PlotE2E, HpglWithXonXoffAndWithEscBPolling) {
     ASSERT_EQ(w1 * h1, w2 * h2);
     EXPECT_GE(burin::sim::ink_iou(a, b), 0.99);
   }
+}
+
+namespace {
+
+// Bytes the GRBL device counts for --lose-byte-at before job line `index` ends (its newline
+// included): "$I\n" at connect, then the job lines.
+long grbl_byte_count(const std::vector<std::string>& job, std::size_t last_index) {
+  long n = 3;
+  for (std::size_t i = 0; i <= last_index; ++i) n += static_cast<long>(job[i].size()) + 1;
+  return n;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+// The newline of the job's final sync line ("G4 P0", sent after the job) is lost: GRBL sits
+// Idle with an unterminated line and no ok will come. burin must notice within its 2 s bound,
+// lift the pen, keep the journal, and --resume must finish the drawing.
+TEST_F(PlotE2E, LostByteAtTheEndStopsWithinTheStallBoundAndResumeCompletes) {
+  TempDir d("lost-end");
+  const auto ref = reference(d);
+  const std::vector<std::string> job = file_lines(d.file("job.out"));
+  const long last = grbl_byte_count(job, job.size() - 1) + 6;  // + "G4 P0\n"
+  const auto t0 = std::chrono::steady_clock::now();
+  auto a = start_sim(grbl_, d.file("a.log"), burin::sim::Faults{.lose_byte_at = last});
+  const std::vector<std::string> args = {"plot",   kScene,           "--machine", kGrbl,
+                                         "--port", a->device_path(), "-o",        d.file("job.out"),
+                                         "-q"};
+  const RunResult r1 = run_burin(args, kTimeout);
+  const double ended = seconds_since(t0);
+  a->wait_idle(std::chrono::seconds(5));
+  const burin::sim::EmulatorStats s = a->stats();
+  a->stop();
+  ASSERT_EQ(s.bytes_dropped, 1);
+  ASSERT_EQ(r1.exit_code, 3) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "1 line was sent but never acknowledged")) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "lost on the link")) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "pen lifted")) << r1.err;
+  const double noticed = ended - s.dropped_at;  // s from the loss to burin's exit
+  std::printf("lost byte %ld (the last): burin exited %.2f s after the loss\n", last, noticed);
+  EXPECT_GE(noticed, 2.0) << "the device may be still for a while; burin waits the bound";
+  EXPECT_LE(noticed, 2.0 + 3.0) << "stall bound 2 s + poll period, halt and exit";
+  EXPECT_GE(iou(grbl_, resume_and_merge(d), ref), 0.99);
+}
+
+// A newline lost mid-job merges two lines ("M5" + "G4 P0.15"): GRBL acknowledges one line
+// fewer, so one line stays unacknowledged; burin stops when the device goes still, and
+// --resume draws every mark (checked segment by segment against the reference).
+TEST_F(PlotE2E, LostNewlineMidJobStopsAndResumeLosesNoMark) {
+  TempDir d("lost-mid");
+  const auto ref = reference(d);
+  const std::vector<std::string> job = file_lines(d.file("job.out"));
+  std::size_t k = job.size() / 2;
+  while (k + 1 < job.size() && !(job[k] == "M5" && job[k + 1].rfind("G4", 0) == 0)) ++k;
+  ASSERT_LT(k + 1, job.size()) << "no pen lift followed by a dwell in the second half";
+  auto a = start_sim(grbl_, d.file("a.log"),
+                     burin::sim::Faults{.lose_byte_at = grbl_byte_count(job, k)});
+  const RunResult r1 = plot(*a, kGrbl, d);
+  ASSERT_EQ(r1.exit_code, 3) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "never acknowledged")) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "--resume")) << r1.err;
+  const auto both = resume_and_merge(d);
+  std::set<std::string> drawn;
+  for (const auto& m : both) drawn.insert(key(m));
+  std::size_t missing = 0;
+  for (const auto& m : ref) missing += !drawn.count(key(m));
+  EXPECT_EQ(missing, 0u);
+  EXPECT_GE(iou(grbl_, both, ref), 0.99);
+}
+
+// HPGL: the job's last terminator is lost, so the plotter's last instruction never ends and
+// its buffer never drains, though ESC.B is answered. burin stops within the HPGL bound (5 s)
+// instead of waiting out the 10 min completion timeout; --resume completes.
+TEST_F(PlotE2E, HpglLostTerminatorStopsWithinTheBoundAndResumeCompletes) {
+  const burin::MachineProfile hp = burin::load_machine_profile(kHpgl);
+  TempDir d("hpgl-lost");
+  auto ref_emu = start_sim(hp, d.file("ref.log"));
+  const RunResult r0 = plot(*ref_emu, kHpgl, d, {"--journal", d.file("ref.journal")});
+  ASSERT_EQ(r0.exit_code, 0) << r0.err;
+  const std::string text = [&] {
+    std::string t;
+    for (const std::string& l : file_lines(d.file("job.out"))) t += l + "\n";
+    return t;
+  }();
+  const std::size_t semicolon = text.find_last_of(';');
+  ASSERT_NE(semicolon, std::string::npos);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto a = start_sim(hp, d.file("a.log"),
+                     burin::sim::Faults{.lose_byte_at = static_cast<long>(semicolon) + 1});
+  const std::vector<std::string> args = {"plot",   kScene,           "--machine", kHpgl,
+                                         "--port", a->device_path(), "-o",        d.file("job.out"),
+                                         "-q"};
+  const RunResult r1 = run_burin(args, kTimeout);
+  const double ended = seconds_since(t0);
+  const burin::sim::EmulatorStats s = a->stats();
+  a->stop();
+  ASSERT_EQ(s.bytes_dropped, 1);
+  ASSERT_EQ(r1.exit_code, 3) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "lost on the link")) << r1.err;
+  const double noticed = ended - s.dropped_at;
+  std::printf("HPGL lost terminator: burin exited %.2f s after the loss\n", noticed);
+  EXPECT_LE(noticed, 5.0 + 3.0);
+  auto b = start_sim(hp, d.file("b.log"));
+  const RunResult r2 = plot(*b, kHpgl, d, {"--resume"});
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  auto both = pen_down(d.file("a.log"));
+  const auto db = pen_down(d.file("b.log"));
+  both.insert(both.end(), db.begin(), db.end());
+  EXPECT_GE(iou(hp, both, pen_down(d.file("ref.log"))), 0.99);
+}
+
+// RTS/CTS really throttles: the plotter drops CTS when nearly full, burin's driver stops, no
+// byte is lost. The same plotter with the host on XON/XOFF (a miswired handshake) overflows:
+// burin reports the plotter's error 16 instead of finishing silently wrong.
+TEST_F(PlotE2E, HpglRtsCtsThrottlesAndAMismatchedHandshakeIsReported) {
+  burin::MachineProfile roland = burin::load_machine_profile(
+      std::string(BURIN_SOURCE_DIR) + "/configs/machines/roland-dxy1300.toml");
+  const std::string machine =
+      std::string(BURIN_SOURCE_DIR) + "/configs/machines/roland-dxy1300.toml";
+  TempDir d("rts-cts");
+  {
+    burin::sim::EmulatorOptions o;
+    o.speed = 40;  // slower than the link: the 1 KB buffer fills
+    o.baud = 38400;
+    auto emu = burin::sim::Emulator::start(roland, o);
+    const RunResult r = plot(*emu, machine, d, {"--flow", "rts-cts"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const burin::sim::EmulatorStats s = emu->stats();
+    EXPECT_GE(s.cts_dropped, 1) << "the buffer filled and CTS went low";
+    EXPECT_EQ(s.bytes_lost, 0);
+    std::printf("rts-cts: CTS dropped %ld times, %ld bytes lost\n", s.cts_dropped, s.bytes_lost);
+  }
+  burin::sim::EmulatorOptions o;
+  o.speed = 40;
+  o.baud = 38400;
+  auto emu = burin::sim::Emulator::start(roland, o);
+  const RunResult r = plot(*emu, machine, d, {"--flow", "xon-xoff"});
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(contains(r.err, "error 16")) << r.err;
 }

@@ -14,13 +14,15 @@ namespace burin::sim::test {
 
 class PtyHost {
  public:
-  explicit PtyHost(const std::string& path, bool kernel_xon_xoff = false) {
+  explicit PtyHost(const std::string& path, bool kernel_xon_xoff = false,
+                   bool kernel_rts_cts = false) {
     fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY);
     if (fd_ < 0) throw std::runtime_error("cannot open " + path);
     termios t{};
     tcgetattr(fd_, &t);
     cfmakeraw(&t);
-    if (kernel_xon_xoff) t.c_iflag |= IXON;  // the tty driver stops our output on XOFF
+    if (kernel_xon_xoff) t.c_iflag |= IXON;    // the tty driver stops our output on XOFF
+    if (kernel_rts_cts) t.c_cflag |= CRTSCTS;  // ... or while CTS is low (the emulator's model)
     tcsetattr(fd_, TCSANOW, &t);
   }
   ~PtyHost() {

@@ -252,5 +252,34 @@ TEST(EmulatorPty, IgnoringXoffOverflowsTheBuffer) {
   EXPECT_GE(emu->stats().xoff_sent, 1);
 }
 
+// RTS/CTS: the plotter drops CTS when nearly full and the host's driver (CRTSCTS) stops; no
+// flow-control byte is on the wire. A host without CRTSCTS overflows the same plotter.
+TEST(EmulatorPty, RtsCtsStopsTheSenderAndIgnoringItOverflows) {
+  MachineProfile m = hpgl_machine();
+  m.flow_control = FlowControl::rts_cts;
+  EmulatorOptions o;
+  o.speed = 200;
+  const std::string job = hpgl_job(600);
+  {
+    auto emu = start(m, o);
+    PtyHost host(emu->device_path(), false, /*kernel_rts_cts=*/true);
+    for (std::size_t p = 0; p < job.size(); p += 64) host.write_all(job.substr(p, 64));
+    const bool idle = emu->wait_idle(30s);
+    const EmulatorStats s = emu->stats();
+    ASSERT_TRUE(idle) << s.bytes_received << " received, " << s.cts_dropped << " CTS drops";
+    EXPECT_GE(s.cts_dropped, 1);
+    EXPECT_EQ(s.xoff_sent, 0);
+    EXPECT_EQ(s.bytes_lost, 0);
+    EXPECT_EQ(s.bytes_received, static_cast<long>(job.size()));
+    EXPECT_EQ(host.read_for(0).find('\x13'), std::string::npos) << "no XOFF byte on the wire";
+  }
+  o.speed = 1;
+  auto emu = start(m, o);
+  PtyHost host(emu->device_path());  // CRTSCTS off: the host never stops
+  host.write_all(job);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_GT(emu->stats().bytes_lost, 0);
+}
+
 }  // namespace
 }  // namespace burin::sim

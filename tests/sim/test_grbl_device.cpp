@@ -79,7 +79,7 @@ TEST(GrblDevice, SystemCommandsReportBuildSettingsAndState) {
 TEST(GrblDevice, StatusReportsParse) {
   Rig rig({}, 1.0);
   const std::regex status(
-      R"(<(Idle|Run|Hold:0|Alarm)\|MPos:(-?\d+\.\d{3}),(-?\d+\.\d{3}),(-?\d+\.\d{3})\|FS:(\d+(?:\.\d+)?),(\d+)>)");
+      R"(<(Idle|Run|Hold:0|Alarm)\|MPos:(-?\d+\.\d{3}),(-?\d+\.\d{3}),(-?\d+\.\d{3})\|FS:(\d+(?:\.\d+)?),(\d+)(?:\|WCO:[-\d.,]+)?(?:\|Ov:[\d,]+)?>)");
   auto report = [&](double t) {
     const auto l = rig.send("?", t);
     EXPECT_EQ(l.size(), 1u);
@@ -229,6 +229,113 @@ TEST(GrblDevice, DwellWaitsForThePlannerThenAnswers) {
   EXPECT_EQ(first, std::vector<std::string>{"ok"});  // the dwell is not done yet
   EXPECT_TRUE(rig.send("", 1.2).empty());            // motion ~1 s, then 0.5 s dwell
   EXPECT_EQ(rig.send("", 1.8), std::vector<std::string>{"ok"});
+}
+
+}  // namespace
+}  // namespace burin::sim
+
+namespace burin::sim {
+namespace {
+
+std::string status_of(Rig& rig, double t) {
+  const auto l = rig.send("?", t);
+  return l.empty() ? "" : l.front();
+}
+
+// protocol.c, protocol_exec_rt_system(): EXEC_FEED_HOLD in STATE_IDLE sets STATE_HOLD with
+// SUSPEND_HOLD_COMPLETE, so the next report says Hold:0; cycle start returns to Idle.
+TEST(GrblDeviceFidelity, FeedHoldWhileIdleReportsHold0UntilCycleStart) {
+  Rig rig;
+  EXPECT_EQ(status_of(rig, 0).rfind("<Idle|", 0), 0u);
+  rig.send("!", 0.1);
+  EXPECT_EQ(status_of(rig, 0.2).rfind("<Hold:0|", 0), 0u);
+  EXPECT_EQ(status_of(rig, 0.3).rfind("<Hold:0|", 0), 0u);
+  rig.send("~", 0.4);
+  EXPECT_EQ(status_of(rig, 0.5).rfind("<Idle|", 0), 0u);
+}
+
+// report.c: $10 bit 0 picks MPos (1) or WPos (0); bit 1 adds Bf:<free blocks>,<free RX bytes>.
+// WCO: comes on the first report and then every 10th while idle; Ov: on the report after it.
+TEST(GrblDeviceFidelity, StatusFieldsFollowDollar10AndRefreshCounters) {
+  Rig rig;
+  std::vector<std::string> reports;
+  for (int i = 0; i < 21; ++i) reports.push_back(status_of(rig, 0.01 * i));
+  EXPECT_NE(reports[0].find("|MPos:"), std::string::npos) << reports[0];
+  EXPECT_EQ(reports[0].find("|Bf:"), std::string::npos) << "$10=1: no buffer state";
+  int wco = 0, ov = 0;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const bool has_wco = reports[i].find("|WCO:") != std::string::npos;
+    const bool has_ov = reports[i].find("|Ov:") != std::string::npos;
+    wco += has_wco;
+    ov += has_ov;
+    EXPECT_EQ(has_wco, i % 10 == 0) << i << ": " << reports[i];
+    EXPECT_EQ(has_ov, i % 10 == 1) << i << ": " << reports[i];
+  }
+  EXPECT_EQ(wco, 3);
+  EXPECT_EQ(ov, 2);
+  EXPECT_EQ(rig.send("$10=2\n", 1), std::vector<std::string>{"ok"});
+  const std::string wpos = status_of(rig, 1.1);
+  EXPECT_NE(wpos.find("|WPos:"), std::string::npos) << wpos;
+  EXPECT_NE(wpos.find("|Bf:15,128"), std::string::npos) << wpos;
+  rig.send("G0 X10\n", 1.2);  // instant motion: done at once, planner empty again
+  EXPECT_NE(status_of(rig, 1.3).find("|Bf:15,128"), std::string::npos);
+}
+
+// settings.c: $n=value is stored (integers truncated where GRBL stores integers), listed by
+// $$, rejected with error:3 for an unknown number and error:4 for a negative value.
+TEST(GrblDeviceFidelity, SettingsAreStoredListedAndChecked) {
+  Rig rig;
+  EXPECT_EQ(rig.send("$110=1234.5\n"), std::vector<std::string>{"ok"});
+  EXPECT_EQ(rig.send("$10=3.7\n"), std::vector<std::string>{"ok"});
+  EXPECT_EQ(rig.send("$99=1\n"), std::vector<std::string>{"error:3"});
+  EXPECT_EQ(rig.send("$120=-5\n"), std::vector<std::string>{"error:4"});
+  EXPECT_EQ(rig.send("$120=abc\n"), std::vector<std::string>{"error:2"});
+  const auto listing = rig.send("$$\n");
+  EXPECT_NE(std::find(listing.begin(), listing.end(), "$110=1234.5"), listing.end());
+  EXPECT_NE(std::find(listing.begin(), listing.end(), "$10=3"), listing.end());
+  EXPECT_NE(std::find(listing.begin(), listing.end(), "$120=500"), listing.end());
+}
+
+// Real-time motion time of one 100 mm rapid after the given settings (s of simulated time,
+// found by polling every 10 ms until Idle).
+double rapid_seconds(const std::vector<std::string>& settings) {
+  MachineProfile m = grbl_machine();
+  m.travel_feed = 6000;
+  Rig rig({}, 1.0, m);
+  for (const std::string& s : settings)
+    EXPECT_EQ(rig.send(s + "\n"), std::vector<std::string>{"ok"});
+  rig.send("G0 X100\n", 0);
+  for (int i = 1; i < 10000; ++i) {
+    const double t = 0.01 * i;
+    if (status_of(rig, t).rfind("<Idle|", 0) == 0) return t;
+  }
+  return -1;
+}
+
+// $110/$111 cap the rapid rate and $120/$121 the acceleration of the motion model.
+TEST(GrblDeviceFidelity, MaxRateAndAccelerationSettingsDriveTheMotionModel) {
+  const double base = rapid_seconds({});  // 100 mm/s, 500 mm/s^2: about 1.2 s
+  const double slow_rate = rapid_seconds({"$110=600", "$111=600"});  // 10 mm/s: >= 10 s
+  const double slow_accel = rapid_seconds({"$120=20", "$121=20"});   // 2 * sqrt(100 / 20) s
+  EXPECT_GT(base, 1.0);
+  EXPECT_LT(base, 1.5);
+  EXPECT_GT(slow_rate, 10.0);
+  EXPECT_LT(slow_rate, 11.0);
+  EXPECT_GT(slow_accel, 4.3);
+  EXPECT_LT(slow_accel, 4.7);
+}
+
+// --lose-byte-at: the N-th byte bound for the RX buffer vanishes; realtime bytes do not count.
+TEST(GrblDeviceFidelity, LoseByteAtDropsExactlyThatByte) {
+  Rig rig(Faults{.lose_byte_at = 7});
+  rig.send("?");  // realtime: not counted
+  // Bytes 1-6 "G0 X1\n", byte 7 is the 'G' of the second line: "0 X2" is an error.
+  EXPECT_EQ(rig.send("G0 X1\n"), std::vector<std::string>{"ok"});
+  const auto second = rig.send("G0 X2\n");
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].rfind("error:", 0), 0u) << second[0];
+  EXPECT_EQ(rig.device->stats().bytes_dropped, 1);
+  EXPECT_EQ(rig.send("G0 X3\n"), std::vector<std::string>{"ok"});
 }
 
 }  // namespace

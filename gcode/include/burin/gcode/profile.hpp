@@ -64,6 +64,7 @@ struct MachineProfile {
   int baud = 115200;
   FlowControl flow_control = FlowControl::none;
   int rx_buffer = 128;  // bytes (GRBL) / 1024 (HP 7475A)
+  int rx_budget = 0;    // bytes GRBL streaming keeps in flight, over $I; 0 = RX size - 1
 
   // HPGL.
   int hpgl_velocity = 38;        // cm/s, VS

@@ -23,7 +23,8 @@ struct HpglOptions {
   int query_period_ms = 250;           // progress queries (ESC.B) in port flow control mode
   int margin_bytes = 16;               // keep this much of the device buffer free (ESC.B polling)
   int completion_timeout_ms = 600000;  // the buffer must drain within this at the end
-  std::size_t first_line = 0;          // resume: first job line to send
+  int stall_ms = 5000;         // ESC.B answers but the free space does not grow this long: stop
+  std::size_t first_line = 0;  // resume: first job line to send
   std::vector<std::string> preamble{};  // resume: setup lines (IN, IP/SC, SP, PU) sent first
 };
 

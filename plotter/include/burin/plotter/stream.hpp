@@ -25,6 +25,7 @@ enum class StreamStatus : int {
   aborted = 7,         // the user aborted (q, Ctrl-C, SIGINT)
   connect_failed = 8,  // no banner / no answer while connecting
   port_error = 9,      // any other port failure
+  stalled = 10,        // lines outstanding, the device answers polls but consumes nothing more
 };
 const char* stream_status_description(StreamStatus status);
 

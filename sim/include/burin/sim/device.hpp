@@ -42,6 +42,8 @@ class Device {
   void send(std::string text, double now);             // queued for now + latency
   static std::string garble(const std::string& text);  // what line noise makes of an answer
   void record(const Block& b);  // a block finished: count it, keep it if it is a move
+  // Counts a byte bound for the RX buffer; true if the lose_byte_at fault swallows it.
+  bool lose_byte(double now);
 
   MachineProfile profile_;
   Faults faults_;
@@ -55,6 +57,7 @@ class Device {
     std::string text;
   };
   std::deque<Pending> out_;
+  long rx_bytes_seen_ = 0;  // bytes bound for the RX buffer so far (lose_byte_at counts these)
 };
 
 // GRBL 1.1h or HP 7475A after the profile's dialect. The GRBL banner is queued at once.

@@ -25,6 +25,10 @@ struct Faults {
   int error_code = 20;  // GRBL error number sent at error_at (20: unsupported command)
   int alarm_code = 1;   // GRBL alarm number raised at alarm_at (1: hard limit)
   int hpgl_error_code = 15;  // HP 7475A ESC.E I/O error set at error_at (15: framing/overrun)
+  // The N-th byte bound for the RX buffer (1-based) vanishes, as on a UART overrun or line
+  // noise. Realtime bytes (GRBL ? ! ~ 0x18) and ESC . instructions (HPGL) are not counted, so
+  // the same N hits the same job byte on every run; 0 = off.
+  long lose_byte_at = 0;
 };
 
 struct EmulatorOptions {
@@ -44,12 +48,15 @@ struct EmulatorStats {
   long lines_received = 0;     // complete lines taken from the RX buffer
   long bytes_received = 0;     // bytes that made it into the RX buffer
   long bytes_lost = 0;         // bytes that arrived while the RX buffer was full, dropped
+  long bytes_dropped = 0;      // bytes dropped by the lose_byte_at fault
+  double dropped_at = -1;      // s after the device started: when lose_byte_at fired
   long planner_underruns = 0;  // planner ran empty mid-job (more motion arrived later); speed>0
   long moves_executed = 0;     // motion blocks finished (arc segments count one each)
   long errors_sent = 0;        // GRBL error:N answers / HPGL instruction errors
   long alarms = 0;             // ALARM:N raised
   long resets = 0;             // soft resets (0x18, --reset-at), ESC.E not included
   long xoff_sent = 0, xon_sent = 0;  // HPGL flow control
+  long cts_dropped = 0;              // HPGL RTS/CTS: times CTS went low (the host must stop)
   int max_planner_blocks = 0;        // highest planner fill seen (GRBL: at most 15)
   int max_rx_bytes = 0;       // highest RX buffer fill seen (at most the profile's rx_buffer)
   bool link_dropped = false;  // drop_after fired
