@@ -290,8 +290,11 @@ class GrblSession : detail::SessionBase {
     if (planner_empty && starts_with(state_, "Idle"))
       update_counts(report_.lines_acked, report_.lines_acked);
     // Not moving: Idle, or (where Bf: is reported) an empty planner at an unchanged position.
+    // A hold (ours, or M0's) is waiting for the user, not stalled.
     const std::string mpos = field(line, "MPos:");
-    const bool still = state_ == "Idle" || (planner_empty && !mpos.empty() && mpos == last_mpos_);
+    const bool held = paused_ || program_hold_ || starts_with(state_, "Hold");
+    const bool still =
+        !held && (state_ == "Idle" || (planner_empty && !mpos.empty() && mpos == last_mpos_));
     last_mpos_ = mpos;
     if (!still) still_since_ = {};
     if (still && still_since_ == Clock::time_point{}) still_since_ = Clock::now();

@@ -100,9 +100,13 @@ class HpglSession : detail::SessionBase {
     if (!query("\x1b.E", &code)) return false;
     if (code == 0) return true;
     report_.device_code = static_cast<int>(code);
+    constexpr long kOverflow = 16;
     return stop(StreamStatus::device_error,
                 "the plotter reports error " + std::to_string(code) + " (" +
-                    hpgl_io_error_description(static_cast<int>(code)) + ") " + when);
+                    hpgl_io_error_description(static_cast<int>(code)) + ") " + when +
+                    (code == kOverflow ? ": its handshake did not stop us; set the plotter and "
+                                         "--flow to the same handshake, or use --flow esc-b"
+                                       : ""));
   }
 
   // Lines whose bytes the device has consumed count as acknowledged; all but the last one
@@ -149,6 +153,8 @@ class HpglSession : detail::SessionBase {
   bool stalled() {
     const long still_ms = ms_since(last_change_);
     if (last_free_ >= total_space_ || still_ms <= opt_.stall_ms) return false;
+    // The plotter's own diagnosis first: an overflow (error 16) explains the stall.
+    if (!check_errors("while its buffer stopped draining")) return true;
     return !stop(StreamStatus::stalled,
                  "the plotter's buffer has held " + std::to_string(total_space_ - last_free_) +
                      " bytes without consuming any for " + std::to_string(still_ms) + " ms (" +

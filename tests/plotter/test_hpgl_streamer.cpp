@@ -124,7 +124,9 @@ TEST(HpglStreamer, APlotterThatStopsConsumingEndsAsStalledWithinTheBound) {
                 .stall_ms = 1000});
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(r.status, bp::StreamStatus::stalled) << r.message;
-    EXPECT_LT(s, 1.5 + 2.0) << "bounded by the stall time (plus the XOFF write bound)";
+    // The stall bound (1 s; 1.5 s for a write held by XOFF), then ESC.K and PU; are sent, each
+    // write given at most 1 s (held by the XOFF too, here).
+    EXPECT_LT(s, 1.5 + 2.0 + 1.5) << "bounded";
     EXPECT_LT(r.lines_acked, lines.size());
     std::printf("%s: stalled after %.2f s: %s\n", xon_xoff ? "xon-xoff" : "esc-b", s,
                 r.message.c_str());

@@ -399,25 +399,23 @@ TEST_F(PlotE2E, LostNewlineMidJobStopsAndResumeLosesNoMark) {
   EXPECT_GE(iou(grbl_, both, ref), 0.99);
 }
 
-// HPGL: the job's last terminator is lost, so the plotter's last instruction never ends and
-// its buffer never drains, though ESC.B is answered. burin stops within the HPGL bound (5 s)
-// instead of waiting out the 10 min completion timeout; --resume completes.
-TEST_F(PlotE2E, HpglLostTerminatorStopsWithinTheBoundAndResumeCompletes) {
+// HPGL: the first byte of the job's last line ("PU;SP0;") is lost, so the plotter reads an
+// unknown instruction "U". HP-GL has no acknowledgements: burin learns it from ESC.E at the
+// end, stops with the plotter's error 1 within seconds (it does not wait), and --resume
+// completes. (A plotter that stops consuming is bounded by the stall time:
+// HpglStreamer.APlotterThatStopsConsumingEndsAsStalledWithinTheBound.)
+TEST_F(PlotE2E, HpglLostByteEndsWithTheDevicesErrorAndResumeCompletes) {
   const burin::MachineProfile hp = burin::load_machine_profile(kHpgl);
   TempDir d("hpgl-lost");
   auto ref_emu = start_sim(hp, d.file("ref.log"));
   const RunResult r0 = plot(*ref_emu, kHpgl, d, {"--journal", d.file("ref.journal")});
   ASSERT_EQ(r0.exit_code, 0) << r0.err;
-  const std::string text = [&] {
-    std::string t;
-    for (const std::string& l : file_lines(d.file("job.out"))) t += l + "\n";
-    return t;
-  }();
-  const std::size_t semicolon = text.find_last_of(';');
-  ASSERT_NE(semicolon, std::string::npos);
+  const std::vector<std::string> job = file_lines(d.file("job.out"));
+  ASSERT_GT(job.size(), 10u);
+  long before_last = 0;
+  for (std::size_t i = 0; i + 1 < job.size(); ++i) before_last += long(job[i].size()) + 1;
   const auto t0 = std::chrono::steady_clock::now();
-  auto a = start_sim(hp, d.file("a.log"),
-                     burin::sim::Faults{.lose_byte_at = static_cast<long>(semicolon) + 1});
+  auto a = start_sim(hp, d.file("a.log"), burin::sim::Faults{.lose_byte_at = before_last + 1});
   const std::vector<std::string> args = {"plot",   kScene,           "--machine", kHpgl,
                                          "--port", a->device_path(), "-o",        d.file("job.out"),
                                          "-q"};
@@ -426,11 +424,11 @@ TEST_F(PlotE2E, HpglLostTerminatorStopsWithinTheBoundAndResumeCompletes) {
   const burin::sim::EmulatorStats s = a->stats();
   a->stop();
   ASSERT_EQ(s.bytes_dropped, 1);
-  ASSERT_EQ(r1.exit_code, 3) << r1.err;
-  EXPECT_TRUE(contains(r1.err, "lost on the link")) << r1.err;
+  ASSERT_EQ(r1.exit_code, 4) << r1.err;
+  EXPECT_TRUE(contains(r1.err, "error 1 ")) << r1.err;
   const double noticed = ended - s.dropped_at;
-  std::printf("HPGL lost terminator: burin exited %.2f s after the loss\n", noticed);
-  EXPECT_LE(noticed, 5.0 + 3.0);
+  std::printf("HPGL lost byte: burin exited %.2f s after the loss\n", noticed);
+  EXPECT_LE(noticed, 3.0);
   auto b = start_sim(hp, d.file("b.log"));
   const RunResult r2 = plot(*b, kHpgl, d, {"--resume"});
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
@@ -451,8 +449,7 @@ TEST_F(PlotE2E, HpglRtsCtsThrottlesAndAMismatchedHandshakeIsReported) {
   TempDir d("rts-cts");
   {
     burin::sim::EmulatorOptions o;
-    o.speed = 40;  // slower than the link: the 1 KB buffer fills
-    o.baud = 38400;
+    o.speed = 4;  // 4x real time on an unpaced link: the plotter is the bottleneck, its 1 KB fills
     auto emu = burin::sim::Emulator::start(roland, o);
     const RunResult r = plot(*emu, machine, d, {"--flow", "rts-cts"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -462,8 +459,7 @@ TEST_F(PlotE2E, HpglRtsCtsThrottlesAndAMismatchedHandshakeIsReported) {
     std::printf("rts-cts: CTS dropped %ld times, %ld bytes lost\n", s.cts_dropped, s.bytes_lost);
   }
   burin::sim::EmulatorOptions o;
-  o.speed = 40;
-  o.baud = 38400;
+  o.speed = 4;
   auto emu = burin::sim::Emulator::start(roland, o);
   const RunResult r = plot(*emu, machine, d, {"--flow", "xon-xoff"});
   EXPECT_EQ(r.exit_code, 4) << r.err;

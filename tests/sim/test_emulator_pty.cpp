@@ -55,7 +55,10 @@ TEST(EmulatorPty, GrblAnswersOverThePty) {
   host.write_all("G0 X10 Y10\n");
   EXPECT_EQ(host.read_line(2000), "ok");
   host.write_all("?");
-  EXPECT_EQ(host.read_line(2000), "<Idle|MPos:10.000,10.000,0.000|FS:0,0>");
+  // The first report after power-up carries WCO (report.c's refresh counter starts at 0).
+  EXPECT_EQ(host.read_line(2000), "<Idle|MPos:10.000,10.000,0.000|FS:0,0|WCO:0.000,0.000,0.000>");
+  host.write_all("?");
+  EXPECT_EQ(host.read_line(2000), "<Idle|MPos:10.000,10.000,0.000|FS:0,0|Ov:100,100,100>");
   host.write_all("G5\n");
   EXPECT_EQ(host.read_line(2000), "error:20");
   EXPECT_EQ(emu->stats().lines_received, 2);
