@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -464,4 +465,17 @@ TEST_F(PlotE2E, HpglRtsCtsThrottlesAndAMismatchedHandshakeIsReported) {
   const RunResult r = plot(*emu, machine, d, {"--flow", "xon-xoff"});
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_TRUE(contains(r.err, "error 16")) << r.err;
+}
+
+// Bad input stays bad input: one message naming the option, exit 1, nothing sent or written.
+TEST_F(PlotE2E, UnknownFlowModeIsRejectedBeforeAnyWork) {
+  TempDir d("bad-flow");
+  const RunResult r = run_burin(
+      {"plot", kScene, "--flow", "dtr", "-o", d.file("job.out"), "--journal", d.file("j"), "-q"},
+      kTimeout);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "--flow")) << r.err;
+  EXPECT_TRUE(contains(r.err, "expected none, xon-xoff, rts-cts or esc-b")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.file("job.out")));
+  EXPECT_FALSE(std::filesystem::exists(d.file("j")));
 }
