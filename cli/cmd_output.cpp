@@ -17,7 +17,8 @@ namespace {
 enum class Output { gcode, hpgl, svg, stats };
 
 struct OutputArgs {
-  std::string scene, output, machine, paper, passes = "auto", seeding = "neighbour";
+  std::string scene, output, machine, passes = "auto", seeding = "neighbour";
+  LayoutArgs layout;
   bool no_optimize = false, pressure = false, quiet = false;
 };
 
@@ -32,7 +33,8 @@ void run(Output kind, const OutputArgs& a) {
   const std::string machine_name =
       a.machine.empty() ? (kind == Output::hpgl ? "hp7475a" : "generic-grbl-servo") : a.machine;
   const MachineProfile machine = load_machine_profile(machine_name);
-  if (!a.paper.empty()) machine.paper(a.paper);  // unknown paper: fail before any work
+  const LayoutOptions layout = layout_of(a.layout);
+  if (!layout.paper.empty()) machine.paper(layout.paper);  // unknown paper: fail before any work
   PlanOptions options;
   options.passes = parse_passes_option(a.passes);
   options.order = options.improve = !a.no_optimize;
@@ -43,21 +45,20 @@ void run(Output kind, const OutputArgs& a) {
                      "Z-pressure needs a GRBL machine with pen_lift = \"z-axis\"");
   HatchOptions hatch;
   hatch.seeding = seeding_of(a.seeding);
-  const Plan plan = plan_scene_file(a.scene, machine, options, hatch, a.quiet);
+  const Plan plan = plan_scene_file(a.scene, machine, options, hatch, layout, a.quiet);
 
   if (kind == Output::svg) {
-    write_file_atomically(a.output,
-                          [&](std::ostream& out) { write_plan_svg(plan, machine, a.paper, out); });
+    write_file_atomically(a.output, [&](std::ostream& out) { write_plan_svg(plan, machine, out); });
     return;
   }
-  const std::vector<OutputLine> lines = machine.dialect == Dialect::hpgl
-                                            ? write_hpgl(plan, machine, a.paper)
-                                            : write_gcode(plan, machine, a.paper);
+  const std::vector<OutputLine> lines =
+      machine.dialect == Dialect::hpgl ? write_hpgl(plan, machine) : write_gcode(plan, machine);
   if (kind == Output::stats) {
     const PlanStats& s = plan.stats;
     const std::size_t bytes = byte_count(lines);
     std::printf("machine          %s (%s)\n", machine.name.c_str(),
                 machine.dialect == Dialect::hpgl ? "HP-GL" : "G-code");
+    std::printf("placement        %s\n", placement_summary(plan.placement).c_str());
     std::printf("pen paths        %zu\n", plan.paths.size());
     std::printf("pen-down length  %.1f mm\n", s.pen_down_mm);
     std::printf("pen-up travel    %.1f mm\n", s.pen_up_mm);
@@ -94,8 +95,7 @@ void add_one(CLI::App& app, Output kind, const char* name, const char* descripti
       "-m,--machine", args->machine,
       "machine profile: a name from configs/machines (e.g. generic-grbl-servo, grbl-z-axis, "
       "hp7475a, roland-dxy1300) or a .toml file");
-  cmd->add_option("--paper", args->paper,
-                  "paper size from the profile (default: the profile's default_paper)");
+  add_layout_options(cmd, args->layout);
   cmd->add_option("--passes", args->passes, "passes per mark: auto (from width and nib), 1, or N")
       ->default_str("auto");
   cmd->add_option("--seeding", args->seeding, "engine seeding: grid, line, neighbour")
@@ -120,25 +120,30 @@ void add_output_commands(CLI::App& app) {
           "  burin gcode scene.json -o out.gcode --machine grbl-z-axis --paper A3 --passes 1\n"
           "  burin gcode scene.json -o out.gcode --machine my-plotter.toml --no-optimize\n"
           "  burin gcode brush.json -o out.gcode --machine grbl-z-axis --pressure\n"
-          "A plot larger than the paper or the machine's travel is refused, saying by how much.");
+          "  burin gcode landscape.svg -o out.gcode --paper A4 --center   # turned to fit\n"
+          "  burin gcode scene.json -o out.gcode --paper Letter --fit --margin 15\n"
+          "A plot larger than the paper or the machine's travel is refused, saying by how much\n"
+          "and which layout option would make it fit (docs/layout.md).");
   add_one(app, Output::hpgl, "hpgl",
           "Hatch a scene, plan pen paths, write HP-GL for HP/Roland plotters",
           "Examples:\n"
           "  burin hpgl configs/scenes/default.json -o out.hpgl            # HP 7475A, A4\n"
           "  burin hpgl scene.json -o out.hpgl --machine hp7475a --paper A3\n"
-          "  burin hpgl scene.json -o out.hpgl --machine roland-dxy1300");
+          "  burin hpgl scene.json -o out.hpgl --machine roland-dxy1300 --center\n"
+          "  burin hpgl scene.json -o out.hpgl --paper A4 --orientation landscape --fit");
   add_one(app, Output::svg, "svg",
           "Hatch a scene, plan pen paths, write a vpype-compatible SVG (a layer per pen)",
           "Examples:\n"
           "  burin svg configs/scenes/default.json -o plan.svg\n"
           "  burin svg scene.json -o plan.svg --machine hp7475a --passes 1\n"
+          "  burin svg scene.json -o plan.svg --paper A3-landscape --center ink --rotate 90\n"
           "  vpype read plan.svg stat                                    # layers = pens");
   add_one(
       app, Output::stats, "stats",
       "Plan a scene and report lengths, lifts, estimated time and output size",
       "Examples:\n"
       "  burin stats configs/scenes/default.json\n"
-      "  burin stats scene.json --machine hp7475a\n"
+      "  burin stats scene.json --machine hp7475a --fit --margin 10\n"
       "  burin stats scene.json --machine grbl-z-axis --no-optimize   # compare with ordering off");
 }
 

@@ -28,11 +28,12 @@ namespace bp = burin::plotter;
 namespace fs = std::filesystem;
 
 struct PlotArgs {
-  std::string scene, machine = "generic-grbl-servo", port, paper, protocol = "counting",
-                     on_error = "stop", flow, output, preview, journal, sim_log;
+  std::string scene, machine = "generic-grbl-servo", port, protocol = "counting", on_error = "stop",
+                     flow, output, preview, journal, sim_log;
   int baud = 0;          // 0 = the profile's
   double sim_speed = 0;  // built-in simulator: motion at F x real time, 0 = instant
   bool dry_run = false, resume = false, verbose = false, quiet = false;
+  LayoutArgs layout;
 };
 
 std::string format_seconds(double s) {
@@ -209,11 +210,12 @@ void run_plot(const PlotArgs& a) {
   if (a.on_error != "stop" && a.on_error != "continue")
     throw InputError("", "--on-error", "expected stop or continue, got \"" + a.on_error + "\"");
   const MachineProfile machine = load_machine_profile(a.machine);
-  if (!a.paper.empty()) machine.paper(a.paper);  // unknown paper: fail before any work
-  const Plan plan = plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, a.quiet);
-  const std::vector<OutputLine> written = machine.dialect == Dialect::hpgl
-                                              ? write_hpgl(plan, machine, a.paper)
-                                              : write_gcode(plan, machine, a.paper);
+  const LayoutOptions layout = layout_of(a.layout);
+  if (!layout.paper.empty()) machine.paper(layout.paper);  // unknown paper: fail before any work
+  const Plan plan =
+      plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, layout, a.quiet);
+  const std::vector<OutputLine> written =
+      machine.dialect == Dialect::hpgl ? write_hpgl(plan, machine) : write_gcode(plan, machine);
   if (a.dry_run) return print_dry_run(a, machine, plan, written);
   if (!a.output.empty()) {
     ensure_parent(a.output);
@@ -239,7 +241,7 @@ void run_plot(const PlotArgs& a) {
     o.speed = a.sim_speed;
     o.png_path = preview;
     o.log_path = a.sim_log;
-    o.paper = a.paper;
+    o.paper = plan.placement.paper.name;
     emulator = sim::Emulator::start(machine, o);
     if (a.verbose)
       std::fprintf(stderr, "built-in simulator: %s on %s, motion speed %s\n", machine.name.c_str(),
@@ -299,7 +301,7 @@ void add_plot_commands(CLI::App& app) {
                    "serial device (/dev/ttyUSB0, /dev/serial/by-id/..., a pty); none = built-in "
                    "simulator");
   plot->add_option("--baud", a->baud, "baud rate (default: the profile's)");
-  plot->add_option("--paper", a->paper, "paper name from the profile");
+  add_layout_options(plot, a->layout);
   plot->add_option("--protocol", a->protocol,
                    "GRBL: counting (character counting, default) or simple (send-response)");
   plot->add_option("--on-error", a->on_error, "GRBL error:N: stop (default) or continue");
@@ -323,6 +325,8 @@ void add_plot_commands(CLI::App& app) {
       "  burin plot configs/scenes/default.json             # built-in simulator -> "
       "out/default.png\n"
       "  burin plot scene.json --dry-run                     # plan and time estimate only\n"
+      "  burin plot drawing.svg --paper A4 --center           # turned to fit, centred\n"
+      "  burin plot scene.json --machine roland-dxy1300 --fit --margin 10\n"
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode\n"
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode --resume   # after a failure\n"
       "  burin plot scene.json --machine hp7475a --port /dev/ttyUSB0 --flow esc-b\n"

@@ -28,7 +28,8 @@ bool has_suffix(const std::string& s, std::initializer_list<const char*> suffixe
 }
 
 struct PreviewArgs {
-  std::string input, output, machine, paper;
+  std::string input, output, machine;
+  LayoutArgs layout;
   double px_per_mm = 10;
   bool travel = false, quiet = false;
 };
@@ -48,10 +49,10 @@ void run_preview(const PreviewArgs& a) {
     program = read_text_file(a.input);
   } else {
     // A scene goes the whole way: hatch, plan, write, then interpret what the machine gets.
-    const Plan plan = plan_scene_file(a.input, machine, PlanOptions{}, HatchOptions{}, a.quiet);
-    const std::vector<OutputLine> lines = machine.dialect == Dialect::hpgl
-                                              ? write_hpgl(plan, machine, a.paper)
-                                              : write_gcode(plan, machine, a.paper);
+    const Plan plan = plan_scene_file(a.input, machine, PlanOptions{}, HatchOptions{},
+                                      layout_of(a.layout), a.quiet);
+    const std::vector<OutputLine> lines =
+        machine.dialect == Dialect::hpgl ? write_hpgl(plan, machine) : write_gcode(plan, machine);
     for (const OutputLine& l : lines) program += l.text + "\n";
   }
   const sim::Interpretation run = sim::interpret_program(program, machine);
@@ -59,7 +60,7 @@ void run_preview(const PreviewArgs& a) {
     throw InputError(a.input, "line " + std::to_string(run.error_line),
                      (machine.dialect == Dialect::hpgl ? "HP-GL error " : "error:") +
                          std::to_string(run.error_code) + " (" + run.error_text + ")");
-  sim::Raster raster(machine, a.paper, sim::RasterOptions{a.px_per_mm, a.travel});
+  sim::Raster raster(machine, a.layout.paper, sim::RasterOptions{a.px_per_mm, a.travel});
   raster.add_moves(run.moves);
   raster.save(a.output);
   if (!a.quiet)
@@ -129,9 +130,7 @@ void add_sim_commands(CLI::App& app) {
   preview->add_option("--machine", preview_args->machine,
                       "machine profile name or path (default generic-grbl-servo; hp7475a for "
                       ".hpgl)");
-  preview->add_option("--paper", preview_args->paper,
-                      "paper name from the profile (default: "
-                      "the profile's default paper)");
+  add_layout_options(preview, preview_args->layout);  // a .gcode/.hpgl file: --paper only
   preview->add_option("--px-per-mm", preview_args->px_per_mm, "PNG resolution (default 10)")
       ->check(CLI::Range(0.1, 100.0));
   preview->add_flag("--travel", preview_args->travel, "overlay pen-up travel as dashed red lines");
@@ -141,6 +140,7 @@ void add_sim_commands(CLI::App& app) {
       "simulator's interpreter: the picture shows what the machine will draw.\n"
       "Examples:\n"
       "  burin preview configs/scenes/default.json -o preview.png\n"
+      "  burin preview drawing.svg -o placed.png --paper A3 --fit --margin 20  # the layout\n"
       "  burin preview job.gcode -o job.svg --machine grbl-z-axis --travel\n"
       "  burin preview job.hpgl -o job.pdf --machine hp7475a --paper A4");
   preview->callback([preview_args] { run_preview(*preview_args); });

@@ -1,6 +1,10 @@
 #include "pipeline.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "burin/base/error.hpp"
@@ -18,14 +22,18 @@ std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& ha
 }
 
 Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
-                     const PlanOptions& options, const HatchOptions& hatch, bool quiet) {
+                     const PlanOptions& options, const HatchOptions& hatch,
+                     const LayoutOptions& layout, bool quiet) {
   const Scene scene = load_scene(scene_path);
   const std::vector<Mark> marks = hatch_with_progress(scene, hatch, quiet);
+  const Placement placement =
+      place_drawing(machine, layout, {scene.canvas_width, scene.canvas_height}, ink_box(marks));
+  if (!quiet) std::fprintf(stderr, "%s\n", placement_summary(placement).c_str());
   Plan plan;
   {
     Progress progress("marks", marks.size(), quiet);
     progress.update(0, "planning");
-    plan = plan_marks(marks, machine, options);
+    plan = plan_marks(marks, machine, options, placement);
     progress.update(marks.size(), std::to_string(plan.paths.size()) + " pen paths");
   }
   if (!quiet)
@@ -55,6 +63,101 @@ int parse_passes_option(const std::string& text) {
     throw InputError("", "--passes",
                      "expected auto or a whole number 1..999, got \"" + text + "\"");
   return value;
+}
+
+namespace {
+
+// "A,B,..." -> exactly `n` finite numbers, else nullopt.
+std::optional<std::vector<double>> numbers(const std::string& text, std::size_t n) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+    out.push_back(v);
+    at = comma + 1;
+  }
+  if (out.size() != n) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+void add_layout_options(CLI::App* cmd, LayoutArgs& a) {
+  cmd->add_option("--paper", a.paper,
+                  "sheet: a [[paper]] name of the profile, A0..A10, B0..B10, Letter, Legal, "
+                  "Tabloid (NAME-landscape turns it), or WxHmm (default: the profile's)");
+  cmd->add_option("--orientation", a.orientation,
+                  "auto (turn 90 degrees only when that is the only way it fits), portrait or "
+                  "landscape (the drawing's top along the sheet's short / long edge)")
+      ->check(CLI::IsMember({"auto", "portrait", "landscape"}))
+      ->default_str("auto");
+  cmd->add_option("--rotate", a.rotate,
+                  "turn the drawing 0, 90, 180 or 270 degrees "
+                  "counter-clockwise on the sheet (instead of --orientation)");
+  a.center_option = cmd->add_option("--center", a.center,
+                                    "centre the canvas (bare --center, or --center canvas) or the "
+                                    "ink's bounding box (--center ink) inside the margins")
+                        ->expected(0, 1);
+  cmd->add_flag("--fit", a.fit, "scale uniformly to the largest size inside the margins, centred");
+  cmd->add_option("--scale", a.scale, "scale the drawing by F (not with --fit)")->default_str("1");
+  cmd->add_option("--offset", a.offset, "move the drawing X,Y mm on the sheet (x right, y down)");
+  cmd->add_option("--margin", a.margin,
+                  "keep ink MM from every edge, or T,R,B,L mm (default: the profile's margin)");
+}
+
+LayoutOptions layout_of(const LayoutArgs& a) {
+  LayoutOptions o;
+  o.paper = a.paper;
+  o.orientation = a.orientation == "portrait"    ? Orientation::portrait
+                  : a.orientation == "landscape" ? Orientation::landscape
+                                                 : Orientation::automatic;
+  if (!a.rotate.empty()) {
+    const std::optional<std::vector<double>> r = numbers(a.rotate, 1);
+    const int degrees = r ? int(r->front()) : -2;
+    if (!r || double(degrees) != r->front() ||
+        (degrees != 0 && degrees != 90 && degrees != 180 && degrees != 270))
+      throw InputError("", "--rotate",
+                       std::string(placement_status_description(PlacementStatus::bad_rotate)) +
+                           ", got \"" + a.rotate + "\"");
+    o.rotate = degrees;
+  }
+  if (a.center_option && a.center_option->count() > 0) {
+    if (a.center.empty() || a.center == "canvas")
+      o.centre = Centring::canvas;
+    else if (a.center == "ink")
+      o.centre = Centring::ink;
+    else
+      throw InputError(
+          "", "--center",
+          "expected canvas or ink, got \"" + a.center +
+              "\" (a bare --center goes after the scene file, or use --center canvas)");
+  }
+  o.fit = a.fit;
+  o.scale = a.scale;
+  if (!a.offset.empty()) {
+    const std::optional<std::vector<double>> v = numbers(a.offset, 2);
+    if (!v) throw InputError("", "--offset", "expected X,Y in mm, got \"" + a.offset + "\"");
+    o.offset = {(*v)[0], (*v)[1]};
+  }
+  if (!a.margin.empty()) {
+    std::optional<std::vector<double>> v = numbers(a.margin, 1);
+    if (v)
+      v = std::vector<double>(4, v->front());
+    else
+      v = numbers(a.margin, 4);
+    bool negative = false;
+    for (double x : v.value_or(std::vector<double>{})) negative |= x < 0;
+    if (!v || negative)
+      throw InputError("", "--margin",
+                       "expected MM or T,R,B,L (mm, not negative), got \"" + a.margin + "\"");
+    o.margin_set = true;
+    o.margin = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
+  }
+  return o;
 }
 
 }  // namespace burin::cli

@@ -3,20 +3,37 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "burin/core/hatch.hpp"
+#include "burin/gcode/placement.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/profile.hpp"
 
 namespace burin::cli {
 
+// The layout options (docs/layout.md) as typed; layout_of() checks and converts them.
+struct LayoutArgs {
+  std::string paper, orientation = "auto", rotate, center, offset, margin;
+  double scale = 1;
+  bool fit = false;
+  CLI::Option* center_option = nullptr;  // counts a bare --center
+};
+// --paper --orientation --rotate --center --fit --scale --offset --margin on `cmd`.
+void add_layout_options(CLI::App* cmd, LayoutArgs& args);
+// Throws InputError naming the option.
+LayoutOptions layout_of(const LayoutArgs& args);
+
 // hatch_scene() with a progress bar that moves shape by shape; stats into *total if given.
 std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,
                                       HatchStats* total = nullptr);
 
-// Loads the scene (JSON or SVG), hatches it, plans the marks for `machine`. Progress and a
-// one-line summary go to stderr unless quiet. Throws InputError / std::runtime_error.
+// Loads the scene (JSON or SVG), hatches it, places it on the sheet (the one placement every
+// output uses) and plans the marks for `machine`. Progress, the placement and a one-line
+// summary go to stderr unless quiet. Throws InputError / std::runtime_error.
 Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
-                     const PlanOptions& options, const HatchOptions& hatch, bool quiet);
+                     const PlanOptions& options, const HatchOptions& hatch,
+                     const LayoutOptions& layout, bool quiet);
 
 // --seeding's value (grid, line, neighbour; CLI11 has already checked it) as the engine's enum.
 Seeding seeding_of(const std::string& name);

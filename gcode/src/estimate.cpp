@@ -65,7 +65,7 @@ double lift_seconds(const MachineProfile& m, bool up) {
 
 PlanStats compute_stats(const Plan& plan, const MachineProfile& machine) {
   PlanStats s;
-  Vec2 at = home_in_scene(machine);
+  Vec2 at = home_in_scene(machine, plan.placement.paper);
   for (const PenPath& p : plan.paths) {
     if (p.points.empty()) continue;
     if (p.joined)
@@ -76,7 +76,8 @@ PlanStats compute_stats(const Plan& plan, const MachineProfile& machine) {
       s.pen_down_mm += distance(p.points[i - 1], p.points[i]);
     at = p.points.back();
   }
-  if (!plan.paths.empty()) s.pen_up_mm += distance(at, home_in_scene(machine));
+  if (!plan.paths.empty())
+    s.pen_up_mm += distance(at, home_in_scene(machine, plan.placement.paper));
   s.estimated_seconds = estimate_seconds(plan, machine);
   return s;
 }
@@ -85,7 +86,7 @@ double estimate_seconds(const Plan& plan, const MachineProfile& machine) {
   const double a = machine.acceleration, jd = machine.junction_deviation;
   const double draw = machine.draw_feed / 60, travel = machine.travel_feed / 60;
   double t = 0;
-  Vec2 at = home_in_scene(machine);
+  Vec2 at = home_in_scene(machine, plan.placement.paper);
   Polyline down;  // the current pen-down run (merged paths run without stopping)
   auto flush = [&] {
     t += polyline_seconds(down, draw, a, jd);
@@ -106,7 +107,7 @@ double estimate_seconds(const Plan& plan, const MachineProfile& machine) {
   if (!down.empty()) {
     flush();
     t += lift_seconds(machine, true);
-    t += polyline_seconds({at, home_in_scene(machine)}, travel, a, jd);
+    t += polyline_seconds({at, home_in_scene(machine, plan.placement.paper)}, travel, a, jd);
   }
   return t;
 }

@@ -86,9 +86,8 @@ class GcodeEmitter {
 
 }  // namespace
 
-std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine,
-                                    const std::string& paper_name) {
-  const PaperProfile& paper = paper_that_fits(plan, machine, paper_name, Dialect::grbl);
+std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine) {
+  const PaperProfile& paper = paper_that_fits(plan, machine, Dialect::grbl);
   GcodeEmitter g(machine, paper);
   g.line("; burin: " + machine.name + ", paper " + paper.name + ", " +
              std::to_string(plan.paths.size()) + " pen paths",

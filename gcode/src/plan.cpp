@@ -66,6 +66,14 @@ MarkUnit plan_mark(const Mark& m, int index, const MachineProfile& machine,
 
 Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
                 const PlanOptions& options) {
+  Placement placement = unplaced(machine, machine.paper(machine.default_paper));
+  placement.ink = ink_box(marks);
+  return plan_marks(marks, machine, options, placement);
+}
+
+Plan plan_marks(const std::vector<Mark>& scene_marks, const MachineProfile& machine,
+                const PlanOptions& options, const Placement& placement) {
+  const std::vector<Mark> marks = placed_marks(scene_marks, placement);
   double widest = 0;
   for (const Mark& m : marks)
     for (const MarkPoint& q : m.points) widest = std::max(widest, q.width);
@@ -76,7 +84,8 @@ Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
     if (!unit.paths.empty()) by_pen[marks[i].pen].push_back(std::move(unit));
   }
   Plan plan;
-  const Vec2 home = home_in_scene(machine);
+  plan.placement = placement;
+  const Vec2 home = home_in_scene(machine, placement.paper);
   for (auto& [pen, units] : by_pen) {
     std::vector<OrderStep> order;
     if (options.order) {

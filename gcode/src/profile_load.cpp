@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -38,8 +39,25 @@ class TableReader {
       : table_(table), prefix_(std::move(prefix)), source_(source) {}
 
   void number(const char* key, const Unit& unit, double& out, double min, double max) {
+    if (const toml::node* node = take(key)) out = quantity(*node, key, unit, min, max);
+  }
+  // One length for every side, or [top, right, bottom, left].
+  void margins(const char* key, Margins& out, double max) {
     const toml::node* node = take(key);
     if (!node) return;
+    double* sides[] = {&out.top, &out.right, &out.bottom, &out.left};
+    const toml::array* list = node->as_array();
+    if (!list) {
+      const double all = quantity(*node, key, kLength, 0, max);
+      for (double* side : sides) *side = all;
+      return;
+    }
+    if (list->size() != 4)
+      fail(key, "expected one length in mm or four: [top, right, bottom, left]");
+    for (std::size_t i = 0; i < 4; ++i) *sides[i] = quantity(*list->get(i), key, kLength, 0, max);
+  }
+  double quantity(const toml::node& n, const char* key, const Unit& unit, double min, double max) {
+    const toml::node* node = &n;
     const std::string expected =
         std::string("expected a number in ") + unit.base +
         (unit.alternatives.size() > 1
@@ -58,7 +76,7 @@ class TableReader {
       range << "expected a number in " << unit.base << " between " << min << " and " << max;
       fail(key, range.str());
     }
-    out = value;
+    return value;
   }
   void plain(const char* key, double& out, double min, double max) {
     const toml::node* node = take(key);
@@ -214,6 +232,7 @@ void read_paper(TableReader& r, PaperProfile& p) {
   r.integer("hpgl_x_max", p.hpgl_x_max, -1000000, 1000000);
   r.integer("hpgl_y_max", p.hpgl_y_max, -1000000, 1000000);
   r.boolean("hpgl_rotate", p.hpgl_rotate);
+  r.margins("margin", p.margin, 0.5 * std::min(p.width, p.height));
   r.reject_unknown();
 }
 

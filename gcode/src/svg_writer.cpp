@@ -6,13 +6,7 @@
 namespace burin {
 
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out) {
-  write_plan_svg(plan, machine, machine.default_paper, out);
-}
-
-void write_plan_svg(const Plan& plan, const MachineProfile& machine, const std::string& paper_name,
-                    std::ostream& out) {
-  const PaperProfile& paper =
-      machine.paper(paper_name.empty() ? machine.default_paper : paper_name);
+  const PaperProfile& paper = plan.placement.paper;
   const std::string w = format_number(paper.width, 3), h = format_number(paper.height, 3);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" "

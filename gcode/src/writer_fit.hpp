@@ -9,16 +9,15 @@
 namespace burin {
 
 inline const PaperProfile& paper_that_fits(const Plan& plan, const MachineProfile& machine,
-                                           const std::string& paper_name, Dialect dialect) {
-  const PaperProfile& paper =
-      machine.paper(paper_name.empty() ? machine.default_paper : paper_name);
+                                           Dialect dialect) {
+  const PaperProfile& paper = plan.placement.paper;
   if (machine.dialect != dialect)
     throw InputError(machine.source, "machine.dialect",
                      std::string(writer_status_description(WriterStatus::wrong_dialect)) + ": " +
                          machine.name + " is " +
                          (machine.dialect == Dialect::grbl ? "grbl" : "hpgl"));
   std::string message;
-  const WriterStatus status = check_plan_fits(plan, machine, paper, &message);
+  const WriterStatus status = check_plan_fits(plan, machine, &message);
   if (status != WriterStatus::ok) throw std::runtime_error("refusing to plot: " + message);
   return paper;
 }

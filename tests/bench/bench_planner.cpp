@@ -130,9 +130,10 @@ void BM_RealScene(benchmark::State& state) {
   PlanOptions greedy_only;
   greedy_only.improve = false;
   const Plan greedy = plan_marks(marks, machine, greedy_only);
+  const Placement a3 = unplaced(machine, machine.paper("A3"));
   Plan plan;
-  for (auto _ : state) plan = plan_marks(marks, machine, PlanOptions{});
-  const std::size_t bytes = byte_count(write_gcode(plan, machine, "A3"));
+  for (auto _ : state) plan = plan_marks(marks, machine, PlanOptions{}, a3);
+  const std::size_t bytes = byte_count(write_gcode(plan, machine));
   state.counters["marks"] = double(marks.size());
   state.counters["pen_paths"] = double(plan.paths.size());
   state.counters["travel_ratio"] = plan.stats.pen_up_mm / greedy.stats.pen_up_mm;
@@ -158,9 +159,10 @@ void BM_RealSceneDense(benchmark::State& state) {
   PlanOptions greedy_only;
   greedy_only.improve = false;
   const Plan greedy = plan_marks(marks, machine, greedy_only);
+  const Placement a3 = unplaced(machine, machine.paper("A3"));
   Plan plan;
-  for (auto _ : state) plan = plan_marks(marks, machine, PlanOptions{});
-  const std::size_t bytes = byte_count(write_gcode(plan, machine, "A3"));
+  for (auto _ : state) plan = plan_marks(marks, machine, PlanOptions{}, a3);
+  const std::size_t bytes = byte_count(write_gcode(plan, machine));
   state.counters["marks"] = double(marks.size());
   state.counters["travel_ratio"] = plan.stats.pen_up_mm / greedy.stats.pen_up_mm;
   state.counters["gcode_bytes_per_m"] = double(bytes) / (plan.stats.pen_down_mm / 1000);

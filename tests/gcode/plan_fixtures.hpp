@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "burin/core/mark.hpp"
+#include "burin/gcode/placement.hpp"
+#include "burin/gcode/plan.hpp"
 #include "burin/gcode/profile.hpp"
 #include "random_paths.hpp"
 
@@ -26,6 +28,14 @@ inline std::vector<Mark> hatching_marks(int rows, int per_row, double x0, double
       marks.push_back(std::move(m));
     }
   return marks;
+}
+
+// Planned on the named sheet of the profile, where the marks are (no layout options).
+inline Plan plan_on(const std::vector<Mark>& marks, const MachineProfile& m,
+                    const std::string& paper, const PlanOptions& options = PlanOptions{}) {
+  Placement placement = unplaced(m, m.paper(paper));
+  placement.ink = ink_box(marks);
+  return plan_marks(marks, m, options, placement);
 }
 
 inline MachineProfile profile(const std::string& extra_machine_keys) {

@@ -85,7 +85,7 @@ TEST(RealScene, GcodeAndHpglParseBack) {
   const MachineProfile hp = load_machine_profile("hp7475a");
   const Plan hplan = plan_marks(real_marks(), hp, PlanOptions{});
   std::vector<std::string> hl;
-  for (const OutputLine& l : write_hpgl(hplan, hp, "A4")) hl.push_back(l.text);
+  for (const OutputLine& l : write_hpgl(hplan, hp)) hl.push_back(l.text);
   const test::ReadProgram h = test::read_hpgl(hl);
   const PaperProfile& a4 = hp.paper("A4");
   for (const auto& s : h.segments)

@@ -134,8 +134,8 @@ TEST(Hpgl, StaysInTheDeviceWindowAndParsesBack) {
     const double my = paper.height / 2 - (paper.hpgl_rotate ? wx : wy) / 80.0 + 0.5;
     const auto marks =
         test::hatching_marks(8, 8, mx, my, paper.width - 2 * mx - 10, paper.height - 2 * my, true);
-    const Plan plan = plan_marks(marks, hp, PlanOptions{});
-    const auto lines = write_hpgl(plan, hp, paper_name);
+    const Plan plan = test::plan_on(marks, hp, paper_name);
+    const auto lines = write_hpgl(plan, hp);
     EXPECT_EQ(lines.front().text, "IN;");
     EXPECT_EQ(lines.back().text, "PU;SP0;");
     for (const OutputLine& l : lines) EXPECT_LE(l.text.size(), 80u);
@@ -161,7 +161,7 @@ TEST(Hpgl, StaysInTheDeviceWindowAndParsesBack) {
   Mark edge;
   edge.points = {{1, 150, 0.3}, {100, 150, 0.3}};
   try {
-    write_hpgl(plan_marks({edge}, hp, PlanOptions{}), hp, "A4-landscape");
+    write_hpgl(test::plan_on({edge}, hp, "A4-landscape"), hp);
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("along device X"), std::string::npos) << e.what();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "burin/base/geometry.hpp"
+#include "burin/gcode/placement.hpp"
 
 namespace burin {
 
@@ -26,8 +27,9 @@ struct PlanStats {
 };
 
 struct Plan {
-  std::vector<PenPath> paths;  // in plotting order; pens grouped
+  std::vector<PenPath> paths;  // in plotting order; pens grouped; paper mm (placed)
   PlanStats stats;
+  Placement placement;  // how the scene went onto the sheet; the writers' paper
 };
 
 // One line of writer output with the mark it draws (-1 for setup, travel and footer lines),

@@ -19,8 +19,12 @@ struct PlanOptions {
 };
 
 // Plans every mark (marks[i] -> PenPath.mark == i). Pens are plotted in ascending order.
+// The marks are first moved onto the sheet by `placement` (place_drawing(), placement.hpp);
+// without one they stay where they are on the machine's default paper.
 Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
                 const PlanOptions& options);
+Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
+                const PlanOptions& options, const Placement& placement);
 
 // Plot time in seconds: acceleration-aware trapezoid model (GRBL-like junction speeds from
 // junction_deviation) with the profile's feeds, acceleration, and pen lift/drop delays.

@@ -1,6 +1,7 @@
 // Machine, pen and paper profiles (configs/machines/*.toml, docs/profiles.md).
 // Every field states its unit. Loaded by load_machine_profile(); a bad key throws InputError.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,15 @@ struct PenProfile {
   std::string colour = "#000000";  // sRGB hex, for previews and SVG
 };
 
+// Blank borders of a sheet the layout keeps ink out of (docs/layout.md).
+struct Margins {
+  double top = 0, right = 0, bottom = 0, left = 0;  // mm
+};
+
 struct PaperProfile {
   std::string name = "A4";
   double width = 210, height = 297;  // mm, as placed on the machine (scene x along width)
+  Margins margin;                    // mm, default margins of this sheet (--margin overrides)
   // HPGL only: plotter-unit window of this paper size on the device (P1/P2 hard clip limits).
   long hpgl_x_min = 0, hpgl_y_min = 0, hpgl_x_max = 0, hpgl_y_max = 0;  // plotter units
   bool hpgl_rotate = false;  // RO90: scene long side along device Y
@@ -73,9 +80,16 @@ struct MachineProfile {
   std::vector<PaperProfile> papers{PaperProfile{}};
   std::string default_paper = "A4";
 
-  const PenProfile& pen(int number) const;                   // falls back to the first pen
-  const PaperProfile& paper(const std::string& name) const;  // throws InputError if unknown
+  const PenProfile& pen(int number) const;  // falls back to the first pen
+  // A [[paper]] entry by name, else a standard sheet (standard_paper(); HPGL: with the window
+  // of the smallest profile sheet that holds it). Throws InputError if neither.
+  PaperProfile paper(const std::string& name) const;
 };
+
+// ISO A0..A10 and B0..B10, Letter, Legal, Tabloid (Ledger = Tabloid landscape), each as
+// NAME (portrait), NAME-portrait or NAME-landscape, case-insensitive; or "WxHmm" such as
+// "300x200mm". No device window (HPGL windows come from the profile). nullopt if unknown.
+std::optional<PaperProfile> standard_paper(const std::string& name);
 
 // name: a file path, or a bare name looked up as configs/machines/NAME.toml (searched relative
 // to the working directory, then to BURIN_CONFIG_DIR, then to the installed data dir).

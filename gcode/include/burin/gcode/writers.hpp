@@ -15,29 +15,28 @@ namespace burin {
 // Stable numbers; descriptions in writer_status_description().
 enum class WriterStatus : int {
   ok = 0,
-  outside_paper = 1,   // a point lies outside the paper
-  outside_travel = 2,  // a mapped point lies outside the machine's travel
-  outside_device = 3,  // HPGL: outside the paper's plotter-unit window (hard clip)
-  wrong_dialect = 4,   // e.g. HPGL requested for a GRBL profile
-  line_too_long = 5,   // a G-code line would exceed GRBL's 80-character buffer
+  outside_paper = 1,    // a point lies outside the paper
+  outside_travel = 2,   // a mapped point lies outside the machine's travel
+  outside_device = 3,   // HPGL: outside the paper's plotter-unit window (hard clip)
+  wrong_dialect = 4,    // e.g. HPGL requested for a GRBL profile
+  line_too_long = 5,    // a G-code line would exceed GRBL's 80-character buffer
+  outside_margins = 6,  // on the paper but inside its margins (--margin, [[paper]] margin)
 };
 const char* writer_status_description(WriterStatus status);
 
-// Checks that every point of the plan fits the paper and the machine (for HPGL: the paper's
-// device window). On failure, *message says by how much, in mm, and along which axis.
-WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
-                             const PaperProfile& paper, std::string* message);
+// Checks that every point of the plan fits its sheet (plan.placement.paper) inside the
+// margins and the machine (for HPGL: the sheet's device window). On failure, *message says by
+// how much, in mm, along which axis, and which layout option would make it fit.
+WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine, std::string* message);
 
-// paper "" = machine.default_paper. Throw burin::InputError (file = machine.source) when the
-// plan does not fit, with check_plan_fits()'s message.
-std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine,
-                                    const std::string& paper = "");
-std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machine,
-                                   const std::string& paper = "");
-// One inkscape layer per pen (label "pen N", id "layerN"), stroke width = nib width, mm.
+// On the plan's sheet (plan.placement). Throw std::runtime_error("refusing to plot: ...")
+// when the plan does not fit, with check_plan_fits()'s message; InputError for a profile of
+// the other dialect.
+std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine);
+std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machine);
+// Sheet-sized, one inkscape layer per pen (label "pen N", id "layerN"), stroke width = the
+// pen's nib width (the real pen: not scaled with the drawing), mm.
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out);
-void write_plan_svg(const Plan& plan, const MachineProfile& machine, const std::string& paper,
-                    std::ostream& out);
 
 // Writes the lines, each followed by '\n', atomically (burin::write_file_atomically).
 void save_lines(const std::string& path, const std::vector<OutputLine>& lines);
