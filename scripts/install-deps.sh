@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libcairo2-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev clang-format                         # fuzzers, sanitizers, style
+  hp2xx                                                            # independent HP-GL reader (layout tests)
 )
 missing=()
 for p in "${packages[@]}"; do

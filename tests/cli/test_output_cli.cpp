@@ -106,9 +106,9 @@ TEST(OutputCli, OptionsAreChecked) {
   Outcome r = burin("gcode configs/scenes/default.json -o " + out + " --passes many");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("--passes"), std::string::npos) << r.err;
-  r = burin("gcode configs/scenes/default.json -o " + out + " --paper B0");
+  r = burin("gcode configs/scenes/default.json -o " + out + " --paper B11");
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.err.find("paper \"B0\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("paper \"B11\""), std::string::npos) << r.err;
   r = burin("gcode configs/scenes/default.json -o " + out + " --machine no-such-machine");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("looked in"), std::string::npos) << r.err;

@@ -94,9 +94,9 @@ TEST_F(PlotCli, BadProtocolIsAUsageMessage) {
 // An unknown paper is refused before the scene is hatched or planned (no progress output) and
 // leaves no preview behind.
 TEST_F(PlotCli, UnknownPaperIsRefusedBeforeAnyWork) {
-  const Result r = burin("plot " + kScene + " --paper A0 --preview " + file("p.png"));
+  const Result r = burin("plot " + kScene + " --paper A0-sideways --preview " + file("p.png"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("paper \"A0\": unknown paper size"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("paper \"A0-sideways\": unknown paper size"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("marks"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file("p.png")));
 }
