@@ -28,13 +28,14 @@ namespace bp = burin::plotter;
 namespace fs = std::filesystem;
 
 struct PlotArgs {
-  std::string scene, machine = "generic-grbl-servo", port, paper, protocol = "counting",
-                     on_error = "stop", flow, output, preview, journal, sim_log;
+  std::string scene, machine = "generic-grbl-servo", port, protocol = "counting", on_error = "stop",
+                     flow, output, preview, journal, sim_log;
   int baud = 0;       // 0 = the profile's
   int rx_buffer = 0;  // GRBL: bytes in flight at most; 0 = the profile's rx_budget, else $I - 1
   double stall_timeout = 0;  // s: device answers but consumes nothing; 0 = 2 (GRBL), 5 (HPGL)
   double sim_speed = 0;      // built-in simulator: motion at F x real time, 0 = instant
   bool dry_run = false, resume = false, verbose = false, quiet = false;
+  LayoutArgs layout;
 };
 
 std::string format_seconds(double s) {
@@ -218,11 +219,12 @@ void run_plot(const PlotArgs& a) {
     throw InputError("", "--flow",
                      "expected none, xon-xoff, rts-cts or esc-b, got \"" + a.flow + "\"");
   const MachineProfile machine = load_machine_profile(a.machine);
-  if (!a.paper.empty()) machine.paper(a.paper);  // unknown paper: fail before any work
-  const Plan plan = plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, a.quiet);
-  const std::vector<OutputLine> written = machine.dialect == Dialect::hpgl
-                                              ? write_hpgl(plan, machine, a.paper)
-                                              : write_gcode(plan, machine, a.paper);
+  const LayoutOptions layout = layout_of(a.layout);
+  if (!layout.paper.empty()) machine.paper(layout.paper);  // unknown paper: fail before any work
+  const Plan plan =
+      plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, layout, a.quiet);
+  const std::vector<OutputLine> written =
+      machine.dialect == Dialect::hpgl ? write_hpgl(plan, machine) : write_gcode(plan, machine);
   if (a.dry_run) return print_dry_run(a, machine, plan, written);
   if (!a.output.empty()) {
     ensure_parent(a.output);
@@ -248,7 +250,7 @@ void run_plot(const PlotArgs& a) {
     o.speed = a.sim_speed;
     o.png_path = preview;
     o.log_path = a.sim_log;
-    o.paper = a.paper;
+    o.paper = plan.placement.paper.name;
     // The simulated plotter is set to the handshake the host uses, as a user sets the real one.
     MachineProfile device = machine;
     const bp::PortFlow flow = port_flow(a, machine);
@@ -314,7 +316,7 @@ void add_plot_commands(CLI::App& app) {
                    "serial device (/dev/ttyUSB0, /dev/serial/by-id/..., a pty); none = built-in "
                    "simulator");
   plot->add_option("--baud", a->baud, "baud rate (default: the profile's)");
-  plot->add_option("--paper", a->paper, "paper name from the profile");
+  add_layout_options(plot, a->layout);
   plot->add_option("--protocol", a->protocol,
                    "GRBL: counting (character counting, default) or simple (send-response)");
   plot->add_option("--on-error", a->on_error, "GRBL error:N: stop (default) or continue");
@@ -346,6 +348,8 @@ void add_plot_commands(CLI::App& app) {
       "  burin plot configs/scenes/default.json             # built-in simulator -> "
       "out/default.png\n"
       "  burin plot scene.json --dry-run                     # plan and time estimate only\n"
+      "  burin plot drawing.svg --paper A4 --center           # turned to fit, centred\n"
+      "  burin plot scene.json --machine roland-dxy1300 --fit --margin 10\n"
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode\n"
       "  burin plot scene.json --port /dev/ttyUSB0 -o job.gcode --resume   # after a failure\n"
       "  burin plot scene.json --machine hp7475a --port /dev/ttyUSB0 --flow esc-b\n"
