@@ -220,7 +220,9 @@ class HpglSession : detail::SessionBase {
         if (free_bytes >= need) continue;
         if (stalled()) return abandon();
         if (!poll_controls()) return false;
-        reader_.pump(kSpacePollPauseMs);
+        // Polling: give the plotter a moment. With a handshake the next query's answer waits
+        // for the plotter anyway (it queues behind what we wrote).
+        if (opt_.flow == HpglFlow::esc_b_polling) reader_.pump(kSpacePollPauseMs);
       }
     }
     // With XON/XOFF or RTS/CTS a write can wait a long time (the plotter is drawing): wait in

@@ -118,13 +118,19 @@ void FakeGrbl::run() {
       if (c == 0x18) {
         ++resets_;
         rx.clear();
+        // A burst of losses that began is over: the host's recovery gets through.
+        if (cfg_.lose_after > 0 && job_lines_ >= cfg_.lose_after) cfg_.lose_after = 0;
         hold_ = false;
         if (cfg_.banner_on_reset) reply("\r\nGrbl 1.1h ['$' for help]\r\n");
       } else if (c == '?') {
         ++queries_;
-        const char* state = hold_ ? "Hold:0" : rx.empty() ? "Idle" : "Run";
+        // A line still executing (a long move) occupies a planner block, as on the board.
+        const bool moving = Clock::now() < next_take;
+        const char* state = hold_                                      ? "Hold:0"
+                            : moving || !rx.empty() || cfg_.always_run ? "Run"
+                                                                       : "Idle";
         reply(std::string("<") + state +
-              "|MPos:0.000,0.000,0.000|Bf:" + std::to_string(cfg_.blocks) + "," +
+              "|MPos:0.000,0.000,0.000|Bf:" + std::to_string(cfg_.blocks - (moving ? 1 : 0)) + "," +
               std::to_string(cfg_.rx - int(rx.size())) + "|FS:0,0>\r\n");
       } else if (c == '!') {
         ++holds_;
@@ -132,7 +138,7 @@ void FakeGrbl::run() {
       } else if (c == '~') {
         ++resumes_;
         hold_ = false;
-      } else {
+      } else if (cfg_.lose_after == 0 || job_lines_ < cfg_.lose_after) {
         rx += c;
       }
     }

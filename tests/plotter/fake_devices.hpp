@@ -33,6 +33,8 @@ struct GrblConfig {
   long stall_at = 0;  // this line takes stall_ms (a long move): no ok, status still answered
   int stall_ms = 0;
   bool banner_on_reset = true;
+  long lose_after = 0;      // after this job line bytes are lost, until the next soft reset
+  bool always_run = false;  // status says Run even when nothing moves (Bf: tells the truth)
 };
 
 class FakeGrbl {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
@@ -34,6 +35,11 @@ struct Case {
   bool builtin;         // built-in simulator, else `burin sim` over a pty
   bool hpgl;
 };
+
+// ctest shows the parameter: name it, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.machine << " " << c.flow << " " << (c.builtin ? "built-in" : "pty");
+}
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;

@@ -260,3 +260,23 @@ TEST(GrblStreamer, SynchronisingLinesAreRecognised) {
   EXPECT_EQ(rx, 128);
   EXPECT_FALSE(bp::parse_grbl_opt("[VER:1.1h]", &blocks, &rx));
 }
+
+// Bytes lost on the way in: after line 40 nothing arrives any more, so lines stay outstanding
+// while the device is still. Idle, or an empty planner (Bf:) at the same MPos under a "Run"
+// state, must end the job as stalled within the bound, with the lines named, pen lifted.
+TEST(GrblStreamer, OutstandingLinesOnAStillDeviceEndAsStalledWithinTheBound) {
+  for (const bool always_run : {false, true}) {
+    SCOPED_TRACE(always_run ? "Run with an empty planner" : "Idle");
+    FakeGrbl device({.line_ms = 1, .lose_after = 40, .always_run = always_run});
+    const auto t0 = std::chrono::steady_clock::now();
+    const bp::StreamReport r = stream(device, job(200), {.stall_ms = 800});
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, bp::StreamStatus::stalled) << r.message;
+    EXPECT_NE(r.message.find("never acknowledged"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("pen lifted"), std::string::npos) << r.message;
+    EXPECT_LT(s, 0.8 + 2.0) << "the bound, a poll period, the halt";
+    // Lines already in the RX buffer when the losses began still run: one window, no more.
+    EXPECT_GE(r.lines_acked, 40u);
+    EXPECT_LE(r.lines_acked, 40u + 127u / 10u);  // lines are >= 10 bytes + LF
+  }
+}
