@@ -20,12 +20,8 @@
 
 namespace {
 
-using burin::test::png_ink;
-using burin::test::run_burin;
-using burin::test::RunResult;
-using burin::test::TempDir;
+using namespace burin::test;  // run_burin, RunResult, TempDir, png_ink
 
-const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
 constexpr int kRepeats = 3;   // runs per case: the outcome must not depend on timing
 constexpr int kTimeout = 60;  // s, per burin run
 
@@ -40,6 +36,8 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.machine << " " << c.flow << " " << (c.builtin ? "built-in" : "pty");
 }
+
+const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;

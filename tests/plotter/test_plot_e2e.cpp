@@ -134,8 +134,13 @@ class PlotE2E : public ::testing::Test {
   // Session 2 after an interrupted session 1 (logged in a.log): a fresh device, --resume;
   // returns what both sessions drew.
   std::vector<burin::sim::LoggedMove> resume_and_merge(const TempDir& d) {
-    auto b = start_sim(grbl_, d.file("b.log"));
-    const RunResult r2 = plot(*b, kGrbl, d, {"--resume"});
+    return resume_and_merge(d, grbl_, kGrbl);
+  }
+  std::vector<burin::sim::LoggedMove> resume_and_merge(const TempDir& d,
+                                                       const burin::MachineProfile& m,
+                                                       const std::string& machine) {
+    auto b = start_sim(m, d.file("b.log"));
+    const RunResult r2 = plot(*b, machine, d, {"--resume"});
     EXPECT_EQ(r2.exit_code, 0) << r2.err;
     auto both = pen_down(d.file("a.log"));
     const auto db = pen_down(d.file("b.log"));
@@ -430,13 +435,7 @@ TEST_F(PlotE2E, HpglLostByteEndsWithTheDevicesErrorAndResumeCompletes) {
   const double noticed = ended - s.dropped_at;
   std::printf("HPGL lost byte: burin exited %.2f s after the loss\n", noticed);
   EXPECT_LE(noticed, 3.0);
-  auto b = start_sim(hp, d.file("b.log"));
-  const RunResult r2 = plot(*b, kHpgl, d, {"--resume"});
-  ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  auto both = pen_down(d.file("a.log"));
-  const auto db = pen_down(d.file("b.log"));
-  both.insert(both.end(), db.begin(), db.end());
-  EXPECT_GE(iou(hp, both, pen_down(d.file("ref.log"))), 0.99);
+  EXPECT_GE(iou(hp, resume_and_merge(d, hp, kHpgl), pen_down(d.file("ref.log"))), 0.99);
 }
 
 // RTS/CTS really throttles: the plotter drops CTS when nearly full, burin's driver stops, no
