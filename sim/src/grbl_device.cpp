@@ -292,6 +292,10 @@ void GrblDevice::system_command(const std::string& cmd, double now) {
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') return error(GrblStatus::bad_number_format);
+    // The number: digits up to '=' (at most 3, as GRBL's largest is $132), else no such $n.
+    const std::size_t eq = cmd.find('=');
+    if (eq > 4 || cmd.find_first_not_of("0123456789", 1) != eq)
+      return error(GrblStatus::invalid_statement);
     const int number = std::atoi(cmd.c_str() + 1);
     const GrblStatus stored = settings_.store(number, v);
     if (stored != GrblStatus::ok) return error(stored);

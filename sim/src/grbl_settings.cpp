@@ -46,10 +46,12 @@ GrblStatus GrblSettings::store(int number, double value) {
   const auto it = std::find_if(values_.begin(), values_.end(),
                                [&](const auto& kv) { return kv.first == number; });
   if (it == values_.end()) return GrblStatus::invalid_statement;  // settings.c: no such $n
+  if (!std::isfinite(value)) return GrblStatus::bad_number_format;
   if (value < 0) return GrblStatus::negative_value;
-  // settings.c stores $0-$32 (except $11, $12, $24-$27) as integers: it truncates the value.
+  // settings.c stores $0-$32 (except $11, $12, $24-$27) as integers: it truncates the value
+  // into a byte (uint8_t); the model keeps it in that range.
   const bool integer = number < 100 && number != 11 && number != 12 && (number < 24 || number > 27);
-  it->second = integer ? std::trunc(value) : value;
+  it->second = integer ? std::min(std::trunc(value), 255.0) : value;
   return GrblStatus::ok;
 }
 
