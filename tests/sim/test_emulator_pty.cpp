@@ -218,7 +218,7 @@ TEST(EmulatorPty, XonXoffStopsAndRestartsTheSender) {
 
 TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
   EmulatorOptions o;
-  o.speed = 10;     // the plotter consumes slower than the host sends
+  o.speed = 1;      // real time (~500 B/s): slower than the host even on a loaded machine
   o.baud = 115200;  // 11.5 KB/s: the host below writes slower than the line
   auto emu = start(hpgl_machine(), o);
   PtyHost host(emu->device_path());       // IXON off: the host reads XOFF/XON itself
