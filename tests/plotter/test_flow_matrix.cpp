@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
@@ -19,12 +20,8 @@
 
 namespace {
 
-using burin::test::png_ink;
-using burin::test::run_burin;
-using burin::test::RunResult;
-using burin::test::TempDir;
+using namespace burin::test;  // run_burin, RunResult, TempDir, png_ink
 
-const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
 constexpr int kRepeats = 3;   // runs per case: the outcome must not depend on timing
 constexpr int kTimeout = 60;  // s, per burin run
 
@@ -34,6 +31,13 @@ struct Case {
   bool builtin;         // built-in simulator, else `burin sim` over a pty
   bool hpgl;
 };
+
+// ctest shows the parameter: name it, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.machine << " " << c.flow << " " << (c.builtin ? "built-in" : "pty");
+}
+
+const std::string kScene = std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json";
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
