@@ -61,6 +61,10 @@ void run(Output kind, const OutputArgs& a) {
     std::printf("pen paths        %zu\n", plan.paths.size());
     std::printf("pen-down length  %.1f mm\n", s.pen_down_mm);
     std::printf("pen-up travel    %.1f mm\n", s.pen_up_mm);
+    // The baseline beside the result, so the saving of the ordering shows.
+    if (options.order && s.greedy_pen_up_mm > 0)
+      std::printf("greedy baseline  %.1f mm (nearest neighbour; ordered %.3fx of it)\n",
+                  s.greedy_pen_up_mm, s.pen_up_mm / s.greedy_pen_up_mm);
     std::printf("pen lifts        %zu\n", s.pen_lifts);
     std::printf("estimated time   %s (%.1f s)\n", clock_text(s.estimated_seconds).c_str(),
                 s.estimated_seconds);

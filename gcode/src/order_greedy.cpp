@@ -1,4 +1,5 @@
-// Greedy nearest neighbour over a uniform grid holding both ends of every item.
+// Greedy nearest neighbour over a uniform grid holding every entry point of every item: both
+// ends of an open item, every point of a closed one.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,28 +9,40 @@
 namespace burin {
 namespace {
 
+// One place the pen may enter an item: `code` 0 = start (drawn forward), 1 = end (reversed),
+// k >= 2 = closed item's point k - 2.
+struct Entry {
+  Vec2 at;  // mm
+  std::size_t item, code;
+};
+
 class EndGrid {
  public:
-  explicit EndGrid(const std::vector<OrderItem>& items) : items_(items) {
+  explicit EndGrid(const std::vector<OrderItem>& items) {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].loop.empty()) {
+        entries_.push_back({items[i].start, i, 0});
+        entries_.push_back({items[i].end, i, 1});
+      }
+      for (std::size_t k = 0; k < items[i].loop.size(); ++k)
+        entries_.push_back({items[i].loop[k], i, k + 2});
+    }
     BBox box{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
              std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
-    for (const OrderItem& it : items)
-      for (Vec2 p : {it.start, it.end}) {
-        box.x0 = std::min(box.x0, p.x), box.y0 = std::min(box.y0, p.y);
-        box.x1 = std::max(box.x1, p.x), box.y1 = std::max(box.y1, p.y);
-      }
+    for (const Entry& e : entries_) {
+      box.x0 = std::min(box.x0, e.at.x), box.y0 = std::min(box.y0, e.at.y);
+      box.x1 = std::max(box.x1, e.at.x), box.y1 = std::max(box.y1, e.at.y);
+    }
     box_ = box;
-    // About two ends per cell.
+    // About one entry per cell.
     const double area = std::max(box.width() * box.height(), 1e-6);
-    cell_ = std::max(std::sqrt(area / double(std::max<std::size_t>(items.size(), 1))), 1e-3);
+    cell_ = std::max(std::sqrt(area / double(std::max<std::size_t>(entries_.size(), 1))), 1e-3);
     cols_ = std::clamp(int(box.width() / cell_) + 1, 1, 4096);
     rows_ = std::clamp(int(box.height() / cell_) + 1, 1, 4096);
     cell_ = std::max(box.width() / cols_, box.height() / rows_) + 1e-9;
     cells_.assign(std::size_t(cols_) * rows_, {});
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      cells_[cell_of(items[i].start)].push_back(2 * i);
-      cells_[cell_of(items[i].end)].push_back(2 * i + 1);
-    }
+    for (std::size_t id = 0; id < entries_.size(); ++id)
+      cells_[cell_of(entries_[id].at)].push_back(id);
     used_.assign(items.size(), false);
   }
 
@@ -57,10 +70,7 @@ class EndGrid {
     return found;
   }
 
-  Vec2 end_point(std::size_t end_id) const {
-    const OrderItem& it = items_[end_id / 2];
-    return end_id % 2 ? it.end : it.start;
-  }
+  const Entry& entry(std::size_t id) const { return entries_[id]; }
 
  private:
   std::size_t cell_of(Vec2 p) const {
@@ -72,19 +82,19 @@ class EndGrid {
             bool& found) {
     for (std::size_t k = 0; k < cell.size();) {
       const std::size_t id = cell[k];
-      if (used_[id / 2]) {  // drop removed ends so later scans are cheaper
+      if (used_[entries_[id].item]) {  // drop removed ends so later scans are cheaper
         cell[k] = cell.back();
         cell.pop_back();
         continue;
       }
-      const Vec2 d = end_point(id) - q;
+      const Vec2 d = entries_[id].at - q;
       const double d2 = dot(d, d);
       if (d2 < best || (d2 == best && id < end_id)) best = d2, end_id = id, found = true;
       ++k;
     }
   }
 
-  const std::vector<OrderItem>& items_;
+  std::vector<Entry> entries_;
   BBox box_;
   double cell_ = 1;
   int cols_ = 1, rows_ = 1;
@@ -103,13 +113,22 @@ std::vector<OrderStep> order_greedy(const std::vector<OrderItem>& items, Vec2 ho
   for (std::size_t n = 0; n < items.size(); ++n) {
     std::size_t end_id = 0;
     if (!grid.nearest(at, end_id)) break;
-    const std::size_t item = end_id / 2;
-    const bool reversed = end_id % 2 == 1;  // entering at its end
-    grid.remove(item);
-    order.push_back({item, reversed});
-    at = reversed ? items[item].start : items[item].end;
+    const Entry& e = grid.entry(end_id);
+    grid.remove(e.item);
+    OrderStep step{e.item, e.code == 1, e.code >= 2 ? e.code - 2 : 0};
+    order.push_back(step);
+    at = exit_point(items[e.item], step);
   }
   return order;
+}
+
+Vec2 entry_point(const OrderItem& item, const OrderStep& step) {
+  if (!item.loop.empty()) return item.loop[step.entry];
+  return step.reversed ? item.end : item.start;
+}
+Vec2 exit_point(const OrderItem& item, const OrderStep& step) {
+  if (!item.loop.empty()) return item.loop[step.entry];
+  return step.reversed ? item.start : item.end;
 }
 
 double travel_length(const std::vector<OrderItem>& items, Vec2 home,
@@ -117,9 +136,8 @@ double travel_length(const std::vector<OrderItem>& items, Vec2 home,
   double total = 0;
   Vec2 at = home;
   for (const OrderStep& s : order) {
-    const OrderItem& it = items[s.item];
-    total += distance(at, s.reversed ? it.end : it.start);
-    at = s.reversed ? it.start : it.end;
+    total += distance(at, entry_point(items[s.item], s));
+    at = exit_point(items[s.item], s);
   }
   if (return_home) total += distance(at, home);
   return total;

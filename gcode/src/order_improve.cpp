@@ -41,7 +41,14 @@ class Tour {
   Tour(const std::vector<OrderItem>& items, Vec2 home, const std::vector<OrderStep>& order)
       : n_(items.size() + 1) {
     ends_.reserve(2 * n_);
-    for (const OrderItem& it : items) ends_.push_back(it.start), ends_.push_back(it.end);
+    entry_.assign(n_, 0);
+    for (const OrderStep& s : order) entry_[s.item] = s.entry;
+    // A closed item keeps the entry greedy gave it: both its ends are that point.
+    for (std::size_t i = 0; i + 1 < n_; ++i) {
+      const OrderItem& it = items[i];
+      ends_.push_back(it.loop.empty() ? it.start : it.loop[entry_[i]]);
+      ends_.push_back(it.loop.empty() ? it.end : it.loop[entry_[i]]);
+    }
     ends_.push_back(home), ends_.push_back(home);  // item n-1: the depot
     tour_.push_back(n_ - 1);
     flip_.assign(n_, false);
@@ -89,7 +96,7 @@ class Tour {
     const std::size_t home = pos_[n_ - 1];
     for (std::size_t i = 1; i < n_; ++i) {
       const std::size_t k = tour_[(home + i) % n_];
-      out.push_back({k, flip_[k] != 0});
+      out.push_back({k, flip_[k] != 0, entry_[k]});
     }
     return out;
   }
@@ -116,7 +123,8 @@ class Tour {
   std::vector<Vec2> ends_;
   std::vector<std::size_t> tour_, pos_;
   std::vector<char> flip_;
-  std::size_t work_ = 0;  // items moved by reversals, for the work budget
+  std::vector<std::size_t> entry_;  // closed items: index of the entry point, fixed here
+  std::size_t work_ = 0;            // items moved by reversals, for the work budget
 };
 
 class Improver {
@@ -194,6 +202,7 @@ class Improver {
         const bool t3_is_exit = t_.dir_with_exit(c, int(end_id % 2)) == dir;
         if (t3_is_exit ? try_two_opt(a, b, c, dir, d12, d13) : false) return true;
         if (try_or_opt(a, b, c, t3_is_exit, dir, d12, d13)) return true;
+        if (try_insertion(a, b, c, t3_is_exit, dir, d12, d13)) return true;
       }
     }
     return false;
@@ -245,6 +254,51 @@ class Improver {
     return false;
   }
 
+  // Or-opt with a stretch of any length (up to max_reversal): S runs from c to an item g whose
+  // far end is one of the nearest ends of b's entry, so both new edges are short. This moves
+  // whole runs of hatching that greedy left behind, which 1..3-item Or-opt cannot.
+  bool try_insertion(std::size_t a, std::size_t b, std::size_t c, bool c_exit_next_to_a, int dir,
+                     double d12, double d13) {
+    const int sdir = c_exit_next_to_a ? -dir : dir;
+    const Vec2 t2 = t_.entry(b, dir);
+    const std::size_t p = t_.next(c, -sdir);
+    if (p == a || p == b || c == a || c == b) return false;
+    const std::size_t to_a = t_.steps(c, a, sdir), to_b = t_.steps(c, b, sdir);
+    const std::size_t k = std::size_t(options_.neighbours);
+    const std::size_t b_entry = 2 * b + (t_.entry(b, dir) == t_.ends()[2 * b] ? 0 : 1);
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t end_id = neighbours_[b_entry * k + i];
+      if (end_id == SIZE_MAX) break;
+      const std::size_t g = end_id / 2;
+      const double dgb = distance(t_.ends()[end_id], t2);
+      if (d13 + dgb + kEps >= d12 + removable_bound(c, p, sdir)) break;
+      if (t_.dir_with_exit(g, int(end_id % 2)) != sdir) continue;  // that end must be S's exit
+      const std::size_t len = t_.steps(c, g, sdir);
+      if (len < 3 || len >= to_a || len >= to_b) continue;  // short stretches: try_or_opt
+      const std::size_t q = t_.next(g, sdir);
+      if (q == a || q == b) continue;
+      ++report_.evaluations;
+      const double removed = distance(t_.exit(p, sdir), t_.entry(c, sdir)) +
+                             distance(t_.exit(g, sdir), t_.entry(q, sdir)) -
+                             distance(t_.exit(p, sdir), t_.entry(q, sdir));
+      const double inserted = d13 + dgb - d12;
+      const std::size_t apart = std::min(t_.steps(b, c, dir), t_.steps(c, a, dir));
+      if (removed - inserted > kEps && apart + len <= max_reversal_) {
+        insert_stretch(a, b, c, g, sdir == dir, dir);
+        ++report_.or_opt_moves;
+        touched_.insert(touched_.end(), {p, q, c, g, b});
+        return true;
+      }
+    }
+    return false;
+  }
+  // Cut-off for the sorted candidates: once the two new edges cost more than the edge a -> b
+  // plus the edge p -> c that cutting S out frees, a gain is unlikely (a heuristic, not a
+  // bound: the edge at S's far end also goes).
+  double removable_bound(std::size_t c, std::size_t p, int sdir) const {
+    return distance(t_.exit(p, sdir), t_.entry(c, sdir));
+  }
+
   // Puts stretch s1..sL (walking `dir` when forward, else walking -dir from s1) between x and y
   // so that x -> s1 ... sL -> y, using two or three 2-opt moves.
   void insert_stretch(std::size_t x, std::size_t y, std::size_t s1, std::size_t sl, bool forward,
@@ -276,6 +330,23 @@ class Improver {
 };
 
 }  // namespace
+
+void rotate_loops(const std::vector<OrderItem>& items, Vec2 home, std::vector<OrderStep>& order) {
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const OrderItem& it = items[order[i].item];
+    if (it.loop.empty()) continue;
+    const Vec2 before = i ? exit_point(items[order[i - 1].item], order[i - 1]) : home;
+    const Vec2 after =
+        i + 1 < order.size() ? entry_point(items[order[i + 1].item], order[i + 1]) : home;
+    std::size_t best = order[i].entry;
+    double best_mm = distance(before, it.loop[best]) + distance(it.loop[best], after);
+    for (std::size_t k = 0; k < it.loop.size(); ++k) {
+      const double mm = distance(before, it.loop[k]) + distance(it.loop[k], after);
+      if (mm < best_mm - kEps) best = k, best_mm = mm;
+    }
+    order[i].entry = best;
+  }
+}
 
 std::vector<OrderStep> improve_order(const std::vector<OrderItem>& items, Vec2 home,
                                      std::vector<OrderStep> order, const ImproveOptions& options,

@@ -260,37 +260,67 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
   if (sp.p.size() == 1) return {Polyline{sp.p[0]}};
   const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
   if (!(w_max > 0)) return {sp.p};  // no width data: the spine itself
-  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, nullptr);
-  // Serpentine: append each piece, oriented to start near the chain's end, while the joining
-  // move stays inside the mark.
+  std::vector<int> pass;
+  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, &pass);
+  // Serpentine: whole passes alternate direction — a pass whose end is nearer where the chain
+  // stopped is walked from its last piece back to its first — and each piece is appended while
+  // the joining move stays inside the mark; otherwise the pen lifts for that short hop only.
+  // (Orienting each piece on its own would send the next piece of a broken pass back to the
+  // mark's first end, the pen crossing the whole mark between two pieces.)
   Polyline chain;
   double chain_s = 0;
-  for (Piece& piece : pieces) {
-    if (!chain.empty()) {
-      const bool flip = std::abs(piece.s1 - chain_s) < std::abs(piece.s0 - chain_s);
-      if (flip) {
+  for (std::size_t first = 0; first < pieces.size();) {
+    std::size_t last = first;
+    while (last + 1 < pieces.size() && pass[last + 1] == pass[first]) ++last;
+    const bool backward = !chain.empty() && std::abs(pieces[last].s1 - chain_s) <
+                                                std::abs(pieces[first].s0 - chain_s);
+    for (std::size_t j = 0; j <= last - first; ++j) {
+      Piece& piece = pieces[backward ? last - j : first + j];
+      if (backward) {
         std::reverse(piece.points.begin(), piece.points.end());
         std::swap(piece.s0, piece.s1);
       }
-      if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max, nib)) {
-        chain.insert(chain.end(), piece.points.begin(), piece.points.end());
-        chain_s = piece.s1;
-        continue;
+      if (!chain.empty()) {
+        if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max, nib)) {
+          chain.insert(chain.end(), piece.points.begin(), piece.points.end());
+          chain_s = piece.s1;
+          continue;
+        }
+        out.push_back(std::move(chain));
+        chain.clear();
       }
-      out.push_back(std::move(chain));
-      chain.clear();
+      chain = piece.points;
+      chain_s = piece.s1;
     }
-    chain = piece.points;
-    chain_s = piece.s1;
+    first = last + 1;
   }
   if (!chain.empty()) out.push_back(std::move(chain));
   return out;
 }
 
 void simplify_polyline(Polyline& pts, std::vector<double>* z, double tolerance) {
+  keep_points(pts, z, simplify_keep(pts, z, tolerance));
+}
+
+void keep_points(Polyline& pts, std::vector<double>* z, const std::vector<char>& keep) {
+  if (keep.size() != pts.size()) return;
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (keep[i]) {
+      pts[w] = pts[i];
+      if (z && !z->empty()) (*z)[w] = (*z)[i];
+      ++w;
+    }
+  pts.resize(w);
+  if (z && !z->empty()) z->resize(w);
+}
+
+std::vector<char> simplify_keep(const Polyline& pts, const std::vector<double>* z,
+                                double tolerance) {
   const std::size_t n = pts.size();
-  if (n < 3 || !(tolerance > 0)) return;
-  std::vector<char> keep(n, 0);
+  std::vector<char> keep(n, 1);
+  if (n < 3 || !(tolerance > 0)) return keep;
+  std::fill(keep.begin(), keep.end(), 0);
   keep[0] = keep[n - 1] = 1;
   std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
   const double tol2 = tolerance * tolerance;
@@ -318,15 +348,7 @@ void simplify_polyline(Polyline& pts, std::vector<double>* z, double tolerance) 
       stack.push_back({at, b});
     }
   }
-  std::size_t w = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (keep[i]) {
-      pts[w] = pts[i];
-      if (z && !z->empty()) (*z)[w] = (*z)[i];
-      ++w;
-    }
-  pts.resize(w);
-  if (z && !z->empty()) z->resize(w);
+  return keep;
 }
 
 }  // namespace burin

@@ -1,4 +1,5 @@
-// plan_marks: passes per mark -> simplify -> order (marks stay whole) -> merge touching ends.
+// plan_marks: passes per mark -> simplify -> order (marks stay whole, loops entered anywhere)
+// -> merge touching ends.
 #include "burin/gcode/plan.hpp"
 
 #include <algorithm>
@@ -11,18 +12,61 @@
 namespace burin {
 namespace {
 
-// All pen-down paths of one mark, drawn one after the other; reversible as a whole.
+// The pen-down paths of one mark, drawn one after the other: the passes form one unit with two
+// free ends, reversible as a whole (serpentine order from mark_passes). A closed unit holds one
+// closed pass per path instead, and is entered at any point of its first pass (enter_loop).
 struct MarkUnit {
   int mark = -1;
   std::vector<PenPath> paths;
+  bool closed = false;
   Vec2 start() const { return paths.front().points.front(); }
+  std::size_t start_size() const { return paths.front().points.size(); }
   Vec2 end() const { return paths.back().points.back(); }
   void reverse() {
     std::reverse(paths.begin(), paths.end());
-    for (PenPath& p : paths) {
-      std::reverse(p.points.begin(), p.points.end());
-      std::reverse(p.z.begin(), p.z.end());
+    for (PenPath& p : paths) reverse_path(p);
+  }
+  // Closed unit: every pass starts and ends at its point nearest where the previous one ended
+  // (the first at vertex `entry`), passes alternating direction; each pass is cut there into
+  // two paths, the second joined to the first (its ends are within the merge tolerance), so the
+  // drawn segments stay exactly the pass's own. A hop between passes no longer than
+  // `join_hop` (mm, the nib) keeps the pen down: the passes' ink overlaps there.
+  void enter_loop(std::size_t entry, double join_hop) {
+    std::vector<PenPath> out;
+    Vec2 at = paths.front().points[entry];
+    for (std::size_t j = 0; j < paths.size(); ++j) {
+      const PenPath& p = paths[j];
+      std::size_t v = 0;
+      for (std::size_t i = 1; i < p.points.size(); ++i)
+        if (distance(p.points[i], at) < distance(p.points[v], at)) v = i;
+      if (j == 0) v = entry;
+      PenPath head = slice(p, v, p.points.size() - 1), tail = slice(p, 0, v);
+      if (j % 2) {  // the way back: v -> start, then end -> v
+        reverse_path(head), reverse_path(tail);
+        std::swap(head, tail);
+      }
+      bool first = true;
+      for (PenPath* q : {&head, &tail}) {
+        if (q->points.size() < 2) continue;
+        q->joined = !first || (j > 0 && distance(at, q->points.front()) <= join_hop);
+        first = false;
+        out.push_back(std::move(*q));
+      }
+      at = p.points[v];
     }
+    paths = std::move(out);
+  }
+
+ private:
+  static void reverse_path(PenPath& p) {
+    std::reverse(p.points.begin(), p.points.end());
+    std::reverse(p.z.begin(), p.z.end());
+  }
+  static PenPath slice(const PenPath& p, std::size_t from, std::size_t to) {  // inclusive
+    PenPath out = p;
+    out.points.assign(p.points.begin() + long(from), p.points.begin() + long(to) + 1);
+    if (!p.z.empty()) out.z.assign(p.z.begin() + long(from), p.z.begin() + long(to) + 1);
+    return out;
   }
 };
 
@@ -39,27 +83,91 @@ PenPath pressure_path(const Mark& m, const MachineProfile& machine, double wides
   return p;
 }
 
+// A mark whose spine ends meet (within the merge tolerance) and whose every pass is itself
+// closed: the passes as closed paths, in pass order.
+bool closed_passes(const Mark& m, double nib, const MachineProfile& machine,
+                   const PlanOptions& options, std::vector<PenPath>& out) {
+  if (m.points.size() < 4) return false;
+  const Vec2 a{m.points.front().x, m.points.front().y}, b{m.points.back().x, m.points.back().y};
+  if (distance(a, b) > machine.merge_tolerance) return false;
+  for (auto& [k, line] : mark_pass_pieces(m, nib, options.passes)) {
+    if (line.size() < 4 || distance(line.front(), line.back()) > machine.merge_tolerance)
+      return false;
+    PenPath p;
+    p.points = std::move(line);
+    out.push_back(std::move(p));
+  }
+  return !out.empty();
+}
+
 MarkUnit plan_mark(const Mark& m, int index, const MachineProfile& machine,
                    const PlanOptions& options, double widest) {
   MarkUnit unit;
   unit.mark = index;
-  const double tolerance = machine.simplify_tolerance;
+  const double tolerance = machine.simplify_tolerance, nib = machine.pen(m.pen).nib_width;
   if (options.z_pressure) {
     PenPath p = pressure_path(m, machine, widest);
     if (!p.points.empty()) unit.paths.push_back(std::move(p));
+  } else if (closed_passes(m, nib, machine, options, unit.paths)) {
+    unit.closed = true;
   } else {
-    for (Polyline& line : mark_passes(m, machine.pen(m.pen).nib_width, options.passes)) {
+    for (Polyline& line : mark_passes(m, nib, options.passes)) {
       PenPath p;
       p.points = std::move(line);
       unit.paths.push_back(std::move(p));
     }
   }
+  // A loop's passes correspond point for point (offsets of one spine): keep the same points in
+  // all of them, so a loop entered anywhere steps to the next pass straight across the mark.
+  std::vector<char> keep;
+  bool joint = unit.closed;
+  for (const PenPath& p : unit.paths) joint = joint && p.points.size() == unit.start_size();
+  if (joint)
+    for (const PenPath& p : unit.paths) {
+      const std::vector<char> k = simplify_keep(p.points, nullptr, tolerance);
+      if (keep.empty()) keep = k;
+      for (std::size_t i = 0; i < k.size(); ++i) keep[i] = keep[i] || k[i];
+    }
   for (PenPath& p : unit.paths) {
     p.pen = m.pen;
     p.mark = index;
-    simplify_polyline(p.points, &p.z, tolerance);
+    if (joint)
+      keep_points(p.points, &p.z, keep);
+    else
+      simplify_polyline(p.points, &p.z, tolerance);
   }
   return unit;
+}
+
+// The units' paths in the order given (units are copied: the caller may assemble twice).
+// Merge: a path that starts where the previous one ended keeps the pen down.
+std::vector<PenPath> assemble(const std::vector<MarkUnit>& units,
+                              const std::vector<OrderStep>& order, double nib,
+                              double merge_tolerance) {
+  std::vector<PenPath> out;
+  for (const OrderStep& step : order) {
+    MarkUnit u = units[step.item];
+    if (u.closed)
+      u.enter_loop(step.entry, nib);  // left where it is entered: its direction is immaterial
+    else if (step.reversed)
+      u.reverse();
+    for (PenPath& p : u.paths) {
+      p.joined = !out.empty() && (p.joined || distance(out.back().points.back(),
+                                                       p.points.front()) <= merge_tolerance);
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+// Pen-up travel (mm) of one pen's paths from `from`, back to `home` at the end.
+double pen_up_mm(const std::vector<PenPath>& paths, Vec2 from, Vec2 home) {
+  double mm = 0;
+  for (const PenPath& p : paths) {
+    if (!p.joined) mm += distance(from, p.points.front());
+    from = p.points.back();
+  }
+  return mm + distance(from, home);
 }
 
 }  // namespace
@@ -77,36 +185,43 @@ Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
   }
   Plan plan;
   const Vec2 home = home_in_scene(machine);
+  double greedy_mm = 0;
+  Vec2 at = home;
   for (auto& [pen, units] : by_pen) {
-    std::vector<OrderStep> order;
+    const double nib = machine.pen(pen).nib_width;
+    std::vector<PenPath> paths;
     if (options.order) {
       std::vector<OrderItem> items;
       items.reserve(units.size());
-      for (const MarkUnit& u : units) items.push_back({u.start(), u.end()});
-      order = order_greedy(items, home);
+      for (const MarkUnit& u : units) {
+        items.push_back({u.start(), u.end(), {}});
+        if (u.closed) items.back().loop = u.paths.front().points;
+      }
+      const std::vector<OrderStep> greedy = order_greedy(items, home);
+      paths = assemble(units, greedy, nib, machine.merge_tolerance);
+      const double greedy_up = pen_up_mm(paths, at, home);
+      greedy_mm += greedy_up;
       if (options.improve) {
         ImproveOptions io;
         io.max_seconds = options.improve_seconds;
-        order = improve_order(items, home, std::move(order), io);
+        std::vector<OrderStep> better = improve_order(items, home, greedy, io);
+        rotate_loops(items, home, better);
+        std::vector<PenPath> improved = assemble(units, better, nib, machine.merge_tolerance);
+        // The moves shorten the tour of units; keep greedy's order if the drawn result is not
+        // shorter after all (joins inside units, merges between them).
+        if (pen_up_mm(improved, at, home) < greedy_up) paths = std::move(improved);
       }
     } else {
-      for (std::size_t i = 0; i < units.size(); ++i) order.push_back({i, false});
+      std::vector<OrderStep> as_given;
+      for (std::size_t i = 0; i < units.size(); ++i) as_given.push_back({i, false, 0});
+      paths = assemble(units, as_given, nib, machine.merge_tolerance);
     }
-    bool first_of_pen = true;
-    for (const OrderStep& step : order) {
-      MarkUnit& u = units[step.item];
-      if (step.reversed) u.reverse();
-      for (PenPath& p : u.paths) {
-        // Merge: a path that starts where the previous one ended keeps the pen down.
-        p.joined =
-            !first_of_pen && !plan.paths.empty() &&
-            distance(plan.paths.back().points.back(), p.points.front()) <= machine.merge_tolerance;
-        first_of_pen = false;
-        plan.paths.push_back(std::move(p));
-      }
-    }
+    if (!paths.empty()) at = paths.back().points.back();
+    plan.paths.insert(plan.paths.end(), std::make_move_iterator(paths.begin()),
+                      std::make_move_iterator(paths.end()));
   }
   plan.stats = compute_stats(plan, machine);
+  plan.stats.greedy_pen_up_mm = options.order ? greedy_mm : plan.stats.pen_up_mm;
   return plan;
 }
 

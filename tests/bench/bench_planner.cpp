@@ -79,6 +79,7 @@ void BM_OrderRandomSegments(benchmark::State& state) {
   run_ordering(state, random_segments(std::size_t(state.range(0))));
 }
 BENCHMARK(BM_OrderRandomSegments)
+    ->Arg(1000)
     ->Arg(10000)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)
@@ -88,6 +89,7 @@ void BM_OrderHatchingStrokes(benchmark::State& state) {
   run_ordering(state, hatching_strokes(std::size_t(state.range(0))));
 }
 BENCHMARK(BM_OrderHatchingStrokes)
+    ->Arg(1000)
     ->Arg(10000)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)

@@ -128,5 +128,24 @@ TEST(OutputCli, EveryCommandHasHelpWithExamples) {
   }
 }
 
+// The ordering's saving shows: the greedy nearest-neighbour baseline beside the result, the
+// result never above it, and no baseline line when ordering is off.
+TEST(OutputCli, StatsShowTheGreedyBaseline) {
+  Outcome r =
+      burin("stats configs/scenes/illustration-a3.json --machine grbl-z-axis --paper A3 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto number_after = [&](const std::string& label) {
+    const std::size_t at = r.out.find(label);
+    EXPECT_NE(at, std::string::npos) << label << "\n" << r.out;
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + label.size()));
+  };
+  const double travel = number_after("pen-up travel"), greedy = number_after("greedy baseline");
+  EXPECT_GT(greedy, 0);
+  EXPECT_LE(travel, greedy) << r.out;
+  r = burin("stats configs/scenes/default.json --no-optimize -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("greedy baseline"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace burin::output_cli_test

@@ -28,7 +28,10 @@ ReadProgram read_gcode(const std::vector<std::string>& lines, const MachineProfi
   bool down = false, moved_since_down = false;
   Vec2 down_at;
   auto set_pen = [&](bool d, std::size_t li) {
-    if (d && !down) ++out.pen_downs, moved_since_down = false, down_at = {x, y};
+    if (d && !down) {
+      ++out.pen_downs, moved_since_down = false, down_at = {x, y};
+      out.strokes.push_back({down_at});
+    }
     if (!d && down && !moved_since_down) out.dots.push_back(down_at);
     (void)li;
     down = d;
@@ -123,8 +126,11 @@ ReadProgram read_gcode(const std::vector<std::string>& lines, const MachineProfi
     }
     if (down && !std::isnan(x) && (nx != x || ny != y)) {
       out.segments.push_back({{x, y}, {nx, ny}, int(li)});
+      out.strokes.back().push_back({nx, ny});
       moved_since_down = true;
     }
+    if (!down && (nx != x || ny != y) && !std::isnan(nx) && !std::isnan(ny))
+      out.pen_up_mm += distance(std::isnan(x) ? Vec2{0, 0} : Vec2{x, y}, Vec2{nx, ny});
     x = nx, y = ny, z = nz;
   }
   out.pen_down_at_end = down;

@@ -23,6 +23,10 @@ struct ReadProgram {
   bool pen_down_at_end = false;
   Vec2 final_position;
   std::vector<std::string> pen_command_lines;  // lines with M3/M5/M0 or Z-only moves
+  // G-code: each pen-down run as a polyline (its first point where the pen went down), and
+  // the XY distance moved with the pen up, from the machine origin (where GRBL starts).
+  std::vector<std::vector<Vec2>> strokes;
+  double pen_up_mm = 0;
 };
 
 // Throws std::runtime_error("line N: ...") on anything the writer should never produce.

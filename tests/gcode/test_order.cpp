@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "burin/gcode/order.hpp"
 #include "random_paths.hpp"
@@ -65,6 +66,55 @@ TEST(Order, ImprovementNeverLengthensAnyInput) {
     expect_permutation(better, items.size());
     EXPECT_LE(travel_length(items, {0, 0}, better), travel_length(items, {0, 0}, greedy) + 1e-6)
         << "seed " << seed;
+  }
+}
+
+// A ring of n points of radius r around c, starting at angle phase.
+std::vector<Vec2> ring(Vec2 c, double r, int n, double phase) {
+  std::vector<Vec2> out;
+  for (int i = 0; i < n; ++i) {
+    const double a = phase + 6.283185307179586 * i / n;
+    out.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+  }
+  return out;
+}
+
+TEST(Order, ALoopIsEnteredAtItsPointNearestThePenAndLeftFromThere) {
+  std::vector<OrderItem> items(1);
+  items[0].loop = ring({50, 50}, 10, 36, 0.3);
+  const auto order = order_greedy(items, {0, 0});
+  ASSERT_EQ(order.size(), 1u);
+  std::size_t nearest = 0;
+  for (std::size_t k = 0; k < items[0].loop.size(); ++k)
+    if (distance(items[0].loop[k], {0, 0}) < distance(items[0].loop[nearest], {0, 0})) nearest = k;
+  EXPECT_EQ(order[0].entry, nearest);
+  EXPECT_EQ(entry_point(items[0], order[0]), exit_point(items[0], order[0]));
+  EXPECT_DOUBLE_EQ(travel_length(items, {0, 0}, order),
+                   2 * distance({0, 0}, items[0].loop[nearest]));
+}
+
+// Property: on random mixes of open segments and loops, the improvement plus loop rotation
+// never lengthens greedy's tour, visits every item once and keeps entries valid.
+TEST(Order, LoopsAndSegmentsNeverLongerThanGreedy) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    auto items = test::random_segments(40 + seed * 17, 120, 120, 15, seed);
+    test::Lcg rng(seed + 100);
+    for (std::size_t i = 0; i < items.size(); i += 3)
+      items[i].loop = ring(items[i].start, 1 + 5 * rng.uniform(), 8 + int(20 * rng.uniform()),
+                           6.28 * rng.uniform());
+    const auto greedy = order_greedy(items, {0, 0});
+    auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{});
+    const double before_rotation = travel_length(items, {0, 0}, better);
+    rotate_loops(items, {0, 0}, better);
+    expect_permutation(better, items.size());
+    for (const OrderStep& s : better) {
+      if (!items[s.item].loop.empty()) {
+        ASSERT_LT(s.entry, items[s.item].loop.size());
+      }
+    }
+    const double b = travel_length(items, {0, 0}, better);
+    EXPECT_LE(b, before_rotation + 1e-9) << "seed " << seed;
+    EXPECT_LE(b, travel_length(items, {0, 0}, greedy) + 1e-6) << "seed " << seed;
   }
 }
 

@@ -1,6 +1,9 @@
 // Ordering pen paths to shorten pen-up travel: greedy nearest neighbour over a uniform grid of
 // both ends, then 2-opt and Or-opt (segments of 1..3 items, either direction) on neighbour
-// lists (nanoflann k-d tree), with don't-look bits. Items may be drawn reversed.
+// lists (nanoflann k-d tree), with don't-look bits. Items may be drawn reversed. A closed item
+// (a loop) may be entered at any of its points and is left from the same point: greedy sees
+// every point, and after the improvement each loop's entry is chosen again between its
+// neighbours (rotate_loops).
 //
 // Determinism: the improvement pass stops on a work budget (candidate evaluations plus items
 // moved by reversals, scaled to the number of items), so the same input gives the same order
@@ -16,11 +19,19 @@ namespace burin {
 
 struct OrderItem {
   Vec2 start, end;  // mm; drawn start -> end, or end -> start when reversed
+  // Closed item: the points (mm) where the pen may enter it, leaving from the same point;
+  // start and end are then unused. Empty for an open item.
+  std::vector<Vec2> loop = {};
 };
 struct OrderStep {
   std::size_t item = 0;
   bool reversed = false;
+  std::size_t entry = 0;  // closed items: index into OrderItem::loop where the pen enters
 };
+
+// Where the pen enters / leaves the item of a step.
+Vec2 entry_point(const OrderItem& item, const OrderStep& step);
+Vec2 exit_point(const OrderItem& item, const OrderStep& step);
 
 struct ImproveOptions {
   double max_seconds = 1.0;                // s of CPU time (this thread), safety cap
@@ -40,6 +51,10 @@ std::vector<OrderStep> order_greedy(const std::vector<OrderItem>& items, Vec2 ho
 std::vector<OrderStep> improve_order(const std::vector<OrderItem>& items, Vec2 home,
                                      std::vector<OrderStep> order, const ImproveOptions& options,
                                      ImproveReport* report = nullptr);
+
+// Re-chooses the entry of every closed item, in tour order, as the point closest to both
+// neighbours (sum of the hop in and the hop out); never lengthens the tour.
+void rotate_loops(const std::vector<OrderItem>& items, Vec2 home, std::vector<OrderStep>& order);
 
 // Pen-up travel of an order: home -> first, between items, last -> home (when return_home).
 double travel_length(const std::vector<OrderItem>& items, Vec2 home,

@@ -3,8 +3,8 @@
 //   o_k = (k - (n-1)/2) * (w_max - p) / (n-1)       (o_0 = 0 when n = 1)
 // along the spine's normals and is drawn only where |o_k| + p/2 <= w(s)/2. The centre pass
 // (k = floor((n-1)/2)) is drawn wherever w > 0, its offset shrinking to fit, so the taper
-// shows: outer passes drop out toward the tips. Passes are chained into serpentine pen-down
-// paths when the joining move stays inside the mark.
+// shows: outer passes drop out toward the tips. Passes alternate direction (serpentine) and are
+// chained into one pen-down path where the joining move stays inside the mark.
 #pragma once
 #include <utility>
 #include <vector>
@@ -31,5 +31,10 @@ Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offse
 
 // Douglas-Peucker; keeps the end points. If z is not empty it is thinned alongside.
 void simplify_polyline(Polyline& points, std::vector<double>* z, double tolerance);
+// The same in two steps, so passes that correspond point for point (a loop's) can keep the same
+// points: which points Douglas-Peucker keeps, then keeping those (z alongside when not empty).
+std::vector<char> simplify_keep(const Polyline& points, const std::vector<double>* z,
+                                double tolerance);
+void keep_points(Polyline& points, std::vector<double>* z, const std::vector<char>& keep);
 
 }  // namespace burin

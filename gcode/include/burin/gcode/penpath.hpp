@@ -23,6 +23,9 @@ struct PlanStats {
   double pen_up_mm = 0;
   std::size_t pen_lifts = 0;
   double estimated_seconds = 0;
+  // Pen-up travel (mm) of plain greedy nearest neighbour on the same mark units, the baseline
+  // the improvement is measured against (pen_up_mm itself when ordering is off).
+  double greedy_pen_up_mm = 0;
 };
 
 struct Plan {

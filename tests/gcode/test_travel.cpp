@@ -1,0 +1,177 @@
+// Pen-up travel against a baseline burin did not compute (issue 12): the written G-code is read
+// back with the test's own reader, and a plain greedy nearest neighbour with reversal is run here,
+// by brute force, on the same pen-down runs. burin's pen-up travel must never exceed it; the ink
+// (the multiset of drawn segments) must not change with the order; a mark's paths stay together.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "burin/core/hatch.hpp"
+#include "burin/core/scene_io.hpp"
+#include "burin/gcode/plan.hpp"
+#include "burin/gcode/writers.hpp"
+#include "program_reader.hpp"
+#include "random_paths.hpp"
+
+namespace burin {
+namespace {
+
+// Greedy nearest neighbour with reversal from the machine origin over whole strokes, back to
+// the origin at the end: O(n^2), independent of burin's grid.
+double greedy_pen_up(const std::vector<std::vector<Vec2>>& strokes) {
+  std::vector<bool> used(strokes.size(), false);
+  Vec2 at{0, 0};
+  double mm = 0;
+  for (std::size_t n = 0; n < strokes.size(); ++n) {
+    double best = 1e300;
+    std::size_t pick = 0;
+    bool reversed = false;
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+      if (used[i]) continue;
+      const double f = distance(at, strokes[i].front()), b = distance(at, strokes[i].back());
+      if (f < best) best = f, pick = i, reversed = false;
+      if (b < best) best = b, pick = i, reversed = true;
+    }
+    used[pick] = true;
+    mm += best;
+    at = reversed ? strokes[pick].front() : strokes[pick].back();
+  }
+  return mm + distance(at, {0, 0});
+}
+
+struct Measured {
+  std::size_t pen_paths = 0;  // pen-down runs in the G-code
+  double burin_mm = 0, greedy_mm = 0;
+};
+
+Measured measure(const Plan& plan, const MachineProfile& machine, const std::string& paper) {
+  std::vector<std::string> lines;
+  for (const OutputLine& l : write_gcode(plan, machine, paper)) lines.push_back(l.text);
+  const test::ReadProgram r = test::read_gcode(lines, machine);
+  return {r.strokes.size(), r.pen_up_mm, greedy_pen_up(r.strokes)};
+}
+
+std::vector<Mark> scene_marks(const std::string& path) {
+  return hatch_scene(load_scene(path), HatchOptions{});
+}
+
+// Segments of every pen path (connectors between paths excluded), direction-free, 1 nm grid.
+std::map<std::array<long long, 4>, int> ink(const Plan& plan) {
+  std::map<std::array<long long, 4>, int> out;
+  for (const PenPath& p : plan.paths)
+    for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
+      std::array<long long, 4> s{
+          std::llround(p.points[i].x * 1e6), std::llround(p.points[i].y * 1e6),
+          std::llround(p.points[i + 1].x * 1e6), std::llround(p.points[i + 1].y * 1e6)};
+      if (std::make_pair(s[2], s[3]) < std::make_pair(s[0], s[1])) s = {s[2], s[3], s[0], s[1]};
+      ++out[s];
+    }
+  return out;
+}
+
+void expect_marks_consecutive(const Plan& plan) {
+  std::set<int> done;
+  for (std::size_t i = 0; i < plan.paths.size(); ++i) {
+    const int m = plan.paths[i].mark;
+    if (i > 0 && plan.paths[i - 1].mark == m) continue;
+    EXPECT_TRUE(done.insert(m).second) << "mark " << m << " drawn in two places";
+  }
+}
+
+// One scene of the issue's table: burin's pen-up <= the independent greedy figure (times
+// `target`), ink the same as in the engine's order, passes together.
+Measured check_scene(const std::string& name, const std::vector<Mark>& marks, int passes,
+                     const std::string& paper, double target) {
+  const MachineProfile machine = load_machine_profile("grbl-z-axis");
+  PlanOptions options, unordered;
+  options.passes = unordered.passes = passes;
+  unordered.order = false;
+  const Plan plan = plan_marks(marks, machine, options);
+  const Plan plain = plan_marks(marks, machine, unordered);
+  const Measured m = measure(plan, machine, paper);
+  std::printf("[travel] %-34s pen paths %5zu  burin %9.1f mm  greedy %9.1f mm  ratio %.3f\n",
+              name.c_str(), m.pen_paths, m.burin_mm, m.greedy_mm, m.burin_mm / m.greedy_mm);
+  EXPECT_LE(m.burin_mm, target * m.greedy_mm + 1e-6) << name;
+  // The plan's own figure agrees with the G-code read back (0.01 mm rounding per move).
+  EXPECT_NEAR(plan.stats.pen_up_mm, m.burin_mm, 1e-3 * double(m.pen_paths) + 0.01) << name;
+  EXPECT_LE(plan.stats.pen_up_mm, plan.stats.greedy_pen_up_mm + 1e-6) << name;
+  EXPECT_EQ(ink(plan), ink(plain)) << name << ": the order changed what is drawn";
+  expect_marks_consecutive(plan);
+  return m;
+}
+
+TEST(Travel, VortexTwoPassesBeatsGreedy) {
+  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-vortex.json");
+  ASSERT_GT(marks.size(), 10u);
+  check_scene("vortex, width 0.5, auto passes", marks, 0, "A4", 1.0);
+}
+
+TEST(Travel, VortexOnePassBeatsGreedy) {
+  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-vortex.json");
+  check_scene("vortex, --passes 1", marks, 1, "A4", 1.0);
+}
+
+TEST(Travel, NestedMasksBeatGreedy) {
+  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-nested.json");
+  ASSERT_GT(marks.size(), 50u);
+  check_scene("nested masks, parallel field", marks, 0, "A4", 1.0);
+}
+
+TEST(Travel, IllustrationA3IsWellBelowGreedy) {
+  const auto marks = scene_marks(BURIN_SOURCE_DIR "/configs/scenes/illustration-a3.json");
+  ASSERT_GT(marks.size(), 300u);
+  // The issue's target: at most 0.85x greedy's pen-up on this sheet of eight shapes.
+  check_scene("illustration-a3 (eight shapes)", marks, 0, "A3", 0.85);
+}
+
+// Exact concentric circles (closed marks) with random starting angles, two passes each: entering
+// each loop where the pen is makes the travel about one ring gap per ring.
+TEST(Travel, ConcentricLoopsAreEnteredWhereThePenIs) {
+  test::Lcg rng(5);
+  std::vector<Mark> marks;
+  const Vec2 c{80, 80};
+  const int rings = 20;
+  const double gap = 2.0;
+  for (int k = 1; k <= rings; ++k) {
+    Mark m;
+    const double r = k * gap, phase = rng.uniform() * 6.283185307179586;
+    for (int i = 0; i <= 180; ++i) {
+      const double a = phase + 6.283185307179586 * i / 180;
+      m.points.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a), 0.5});
+    }
+    m.points.back().x = m.points.front().x, m.points.back().y = m.points.front().y;
+    marks.push_back(std::move(m));
+  }
+  const Measured m = check_scene("concentric loops (synthetic)", marks, 0, "A4", 1.0);
+  // Home -> outer ring -> rings inward (a gap each) -> home; generous slack for the passes.
+  const double bound = 2 * (distance({0, 0}, c) + rings * gap) + rings * 0.5;
+  EXPECT_LE(m.burin_mm, bound);
+  EXPECT_EQ(m.pen_paths, std::size_t(rings)) << "the two passes of a ring join pen-down";
+}
+
+// A mark with a narrow waist: the outer passes break there, so the passes cannot all be joined
+// pen-down. They still alternate direction: a lift inside the mark hops over the waist (30 mm)
+// at most, never back over the whole mark (60 mm).
+TEST(Travel, PassesAlternateWhenTheJoinLeavesTheMark) {
+  Mark m;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = i / 100.0;
+    // 1.2 mm wide for the first and last 15 mm, 0.36 mm at the waist in the middle.
+    const double w = 1.2 * std::fmin(1.0, 0.3 + 1.4 * std::abs(2 * t - 1));
+    m.points.push_back({20 + 60 * t, 50, w});
+  }
+  const MachineProfile machine = load_machine_profile("grbl-z-axis");
+  const Plan plan = plan_marks({m}, machine, PlanOptions{});
+  ASSERT_GT(plan.paths.size(), 1u) << "the waist should force a lift";
+  for (std::size_t i = 1; i < plan.paths.size(); ++i) {
+    const double hop = distance(plan.paths[i - 1].points.back(), plan.paths[i].points.front());
+    EXPECT_LT(hop, 40.0) << "hop " << i << " crosses back over the 60 mm mark";
+  }
+}
+
+}  // namespace
+}  // namespace burin
