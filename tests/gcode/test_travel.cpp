@@ -153,24 +153,28 @@ TEST(Travel, ConcentricLoopsAreEnteredWhereThePenIs) {
   EXPECT_EQ(m.pen_paths, std::size_t(rings)) << "the two passes of a ring join pen-down";
 }
 
-// A mark with a narrow waist: the outer passes break there, so the passes cannot all be joined
-// pen-down. They still alternate direction: a lift inside the mark hops over the waist (30 mm)
-// at most, never back over the whole mark (60 mm).
-TEST(Travel, PassesAlternateWhenTheJoinLeavesTheMark) {
+// Two passes (0.52 mm mark, 0.4 mm nib) with a narrow waist in the middle: the outer pass
+// breaks there into two pieces, and the pen cannot stay down across the waist. The outer pass
+// is still walked back from where the centre pass ended, piece by piece: the only lift inside
+// the mark hops over the waist (about 6 mm), never back over the mark, and nothing is drawn
+// twice.
+TEST(Travel, ABrokenPassIsWalkedBackPieceByPiece) {
   Mark m;
-  for (int i = 0; i <= 100; ++i) {
-    const double t = i / 100.0;
-    // 1.2 mm wide for the first and last 15 mm, 0.36 mm at the waist in the middle.
-    const double w = 1.2 * std::fmin(1.0, 0.3 + 1.4 * std::abs(2 * t - 1));
-    m.points.push_back({20 + 60 * t, 50, w});
+  for (int i = 0; i <= 120; ++i) {
+    const double x = 20 + 0.5 * i;  // 60 mm long
+    const double w = std::abs(x - 50) < 3 ? 0.1 : 0.52;
+    m.points.push_back({x, 50, w});
   }
   const MachineProfile machine = load_machine_profile("grbl-z-axis");
   const Plan plan = plan_marks({m}, machine, PlanOptions{});
   ASSERT_GT(plan.paths.size(), 1u) << "the waist should force a lift";
   for (std::size_t i = 1; i < plan.paths.size(); ++i) {
     const double hop = distance(plan.paths[i - 1].points.back(), plan.paths[i].points.front());
-    EXPECT_LT(hop, 40.0) << "hop " << i << " crosses back over the 60 mm mark";
+    EXPECT_LT(hop, 10.0) << "hop " << i << " crosses back over the 60 mm mark";
   }
+  // Centre pass 60 mm + outer pieces 2 x ~27 mm + a join at the end: well under a second
+  // crossing of the mark.
+  EXPECT_LT(plan.stats.pen_down_mm, 2 * 60.0 + 1) << "the pen went back over the mark";
 }
 
 }  // namespace
