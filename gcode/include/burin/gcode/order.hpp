@@ -34,7 +34,7 @@ Vec2 entry_point(const OrderItem& item, const OrderStep& step);
 Vec2 exit_point(const OrderItem& item, const OrderStep& step);
 
 struct ImproveOptions {
-  double max_seconds = 1.0;                // s of CPU time (this thread), safety cap
+  double max_seconds = 4.0;                // s of CPU time (this thread), safety cap
   std::size_t evaluations_per_item = 500;  // work budget = this x items
   int neighbours = 8;                      // candidate endpoints per endpoint
   std::size_t max_reversal = 0;  // items one move may reverse; 0 = auto (any up to 20k items,

@@ -11,7 +11,7 @@ namespace burin {
 
 struct PlanOptions {
   int passes = 0;                // 0 = auto (ceil(w_max / nib)), else a fixed number N >= 1
-  double improve_seconds = 1.0;  // s, safety cap on the 2-opt / Or-opt pass (the work budget
+  double improve_seconds = 4.0;  // s, safety cap on the 2-opt / Or-opt pass (the work budget
                                  // is a deterministic move-evaluation count; see planning.md)
   bool improve = true;           // run 2-opt / Or-opt after greedy nearest neighbour
   bool z_pressure = false;       // brush pens: one pass, width -> Z depth (G-code, z_axis only)
