@@ -90,14 +90,17 @@ bool closed_passes(const Mark& m, double nib, const MachineProfile& machine,
   if (m.points.size() < 4) return false;
   const Vec2 a{m.points.front().x, m.points.front().y}, b{m.points.back().x, m.points.back().y};
   if (distance(a, b) > machine.merge_tolerance) return false;
+  std::vector<PenPath> passes;  // filled apart: `out` stays untouched unless it is a loop
   for (auto& [k, line] : mark_pass_pieces(m, nib, options.passes)) {
     if (line.size() < 4 || distance(line.front(), line.back()) > machine.merge_tolerance)
       return false;
     PenPath p;
     p.points = std::move(line);
-    out.push_back(std::move(p));
+    passes.push_back(std::move(p));
   }
-  return !out.empty();
+  if (passes.empty()) return false;
+  out = std::move(passes);
+  return true;
 }
 
 MarkUnit plan_mark(const Mark& m, int index, const MachineProfile& machine,

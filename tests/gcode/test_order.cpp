@@ -46,6 +46,18 @@ TEST(Order, ImprovementShortensRandomSegmentsWellBelowGreedy) {
   EXPECT_FALSE(report.time_capped);
 }
 
+// The target on short random marks: at most 0.8x greedy's pen-up at 10k marks.
+TEST(Order, TenThousandShortRandomMarksAtMost80PercentOfGreedy) {
+  const auto items = test::random_segments(10000, 200, 287, 3, 42);
+  const auto greedy = order_greedy(items, {0, 0});
+  ImproveReport report;
+  const auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{}, &report);
+  expect_permutation(better, items.size());
+  const double g = travel_length(items, {0, 0}, greedy), b = travel_length(items, {0, 0}, better);
+  EXPECT_LE(b / g, 0.8) << "greedy " << g << " improved " << b;
+  EXPECT_FALSE(report.time_capped);
+}
+
 TEST(Order, ImprovementIsDeterministic) {
   const auto items = test::random_segments(1500, 100, 100, 5, 11);
   const auto greedy = order_greedy(items, {0, 0});

@@ -104,29 +104,32 @@ Measured check_scene(const std::string& name, const std::vector<Mark>& marks, in
   return m;
 }
 
-TEST(Travel, VortexTwoPassesBeatsGreedy) {
-  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-vortex.json");
-  ASSERT_GT(marks.size(), 10u);
-  check_scene("vortex, width 0.5, auto passes", marks, 0, "A4", 1.0);
-}
+// The table: scene, passes (0 = auto), paper, bound as a multiple of greedy. The A3
+// sheet of eight shapes carries the target of at most 0.85x greedy.
+struct TableRow {
+  const char* name;
+  const char* scene;  // below BURIN_SOURCE_DIR
+  int passes;
+  const char* paper;
+  double target;
+  std::size_t min_marks;
+};
+constexpr TableRow kTable[] = {
+    {"vortex, width 0.5, auto passes", "/tests/data/scenes/planning-vortex.json", 0, "A4", 1.0, 10},
+    {"vortex, --passes 1", "/tests/data/scenes/planning-vortex.json", 1, "A4", 1.0, 10},
+    {"nested masks, parallel field", "/tests/data/scenes/planning-nested.json", 0, "A4", 1.0, 50},
+    {"illustration-a3 (eight shapes)", "/configs/scenes/illustration-a3.json", 0, "A3", 0.85, 300},
+};
 
-TEST(Travel, VortexOnePassBeatsGreedy) {
-  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-vortex.json");
-  check_scene("vortex, --passes 1", marks, 1, "A4", 1.0);
-}
+class TravelTable : public ::testing::TestWithParam<TableRow> {};
 
-TEST(Travel, NestedMasksBeatGreedy) {
-  const auto marks = scene_marks(BURIN_SOURCE_DIR "/tests/data/scenes/planning-nested.json");
-  ASSERT_GT(marks.size(), 50u);
-  check_scene("nested masks, parallel field", marks, 0, "A4", 1.0);
+TEST_P(TravelTable, AtMostGreedyOnTheWrittenGcode) {
+  const TableRow& row = GetParam();
+  const auto marks = scene_marks(std::string(BURIN_SOURCE_DIR) + row.scene);
+  ASSERT_GT(marks.size(), row.min_marks);
+  check_scene(row.name, marks, row.passes, row.paper, row.target);
 }
-
-TEST(Travel, IllustrationA3IsWellBelowGreedy) {
-  const auto marks = scene_marks(BURIN_SOURCE_DIR "/configs/scenes/illustration-a3.json");
-  ASSERT_GT(marks.size(), 300u);
-  // The target: at most 0.85x greedy's pen-up on this sheet of eight shapes.
-  check_scene("illustration-a3 (eight shapes)", marks, 0, "A3", 0.85);
-}
+INSTANTIATE_TEST_SUITE_P(Scenes, TravelTable, ::testing::ValuesIn(kTable));
 
 // Exact concentric circles (closed marks) with random starting angles, two passes each: entering
 // each loop where the pen is makes the travel about one ring gap per ring.
@@ -151,6 +154,21 @@ TEST(Travel, ConcentricLoopsAreEnteredWhereThePenIs) {
   const double bound = 2 * (distance({0, 0}, c) + rings * gap) + rings * 0.5;
   EXPECT_LE(m.burin_mm, bound);
   EXPECT_EQ(m.pen_paths, std::size_t(rings)) << "the two passes of a ring join pen-down";
+}
+
+// A closed mark whose outer pass is broken (a thin stretch) is not a loop unit: it is planned
+// like an open mark, every pass drawn once.
+TEST(Travel, AClosedMarkWithABrokenPassIsDrawnOnce) {
+  Mark m;
+  const double r = 10, circumference = 2 * 3.141592653589793 * r;
+  for (int i = 0; i <= 180; ++i) {
+    const double a = 6.283185307179586 * i / 180;
+    m.points.push_back({50 + r * std::cos(a), 50 + r * std::sin(a), i > 80 && i < 90 ? 0.1 : 0.52});
+  }
+  m.points.back().x = m.points.front().x, m.points.back().y = m.points.front().y;
+  const Plan plan = plan_marks({m}, load_machine_profile("grbl-z-axis"), PlanOptions{});
+  EXPECT_GT(plan.stats.pen_down_mm, 1.8 * circumference);  // centre pass + most of the outer
+  EXPECT_LT(plan.stats.pen_down_mm, 2.1 * circumference) << "a pass drawn twice";
 }
 
 // Two passes (0.52 mm mark, 0.4 mm nib) with a narrow waist in the middle: the outer pass
