@@ -24,12 +24,13 @@ if [[ "${1:-}" == planner ]]; then
   python3 - out/bench/bench_planner.json <<'PY'
 import json, sys
 rows = json.load(open(sys.argv[1]))["benchmarks"]
-print("\n%-32s %9s %12s %10s %8s" % ("benchmark", "ratio", "improve s", "wall ms", "capped"))
+print("\n%-44s %7s %10s %9s %9s %7s" % ("benchmark", "ratio", "improve s", "wall ms",
+                                           "CPU ms", "capped"))
 for b in rows:
     if "travel_ratio" not in b:
         continue
-    print("%-32s %9.3f %12s %10.0f %8s" % (b["name"], b["travel_ratio"],
+    print("%-44s %7.3f %10s %9.0f %9.0f %7s" % (b["name"], b["travel_ratio"],
           "%.3f" % b["improve_s"] if "improve_s" in b else "-", b["real_time"],
-          int(b.get("time_capped", 0))))
+          b["cpu_time"], int(b.get("time_capped", 0))))
 PY
 fi
