@@ -34,28 +34,26 @@ TEST(Order, GreedyVisitsEveryItemOnceAndTakesTheNearestEnd) {
   EXPECT_DOUBLE_EQ(travel_length(items, {0, 0}, order, false), 1 + 3 + 10);
 }
 
-TEST(Order, ImprovementShortensRandomSegmentsWellBelowGreedy) {
-  const auto items = test::random_segments(3000, 200, 280, 3, 7);
+// Greedy then the improvement on random segments: improved / greedy pen-up, checked for a
+// permutation and no time cap.
+double improved_ratio(const std::vector<OrderItem>& items, ImproveReport& report) {
   const auto greedy = order_greedy(items, {0, 0});
-  ImproveReport report;
   const auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{}, &report);
   expect_permutation(better, items.size());
-  const double g = travel_length(items, {0, 0}, greedy), b = travel_length(items, {0, 0}, better);
-  EXPECT_LT(b / g, 0.9) << "greedy " << g << " improved " << b;
-  EXPECT_GT(report.two_opt_moves + report.or_opt_moves, 0u);
   EXPECT_FALSE(report.time_capped);
+  return travel_length(items, {0, 0}, better) / travel_length(items, {0, 0}, greedy);
+}
+
+TEST(Order, ImprovementShortensRandomSegmentsWellBelowGreedy) {
+  ImproveReport report;
+  EXPECT_LT(improved_ratio(test::random_segments(3000, 200, 280, 3, 7), report), 0.9);
+  EXPECT_GT(report.two_opt_moves + report.or_opt_moves, 0u);
 }
 
 // The target on short random marks: at most 0.8x greedy's pen-up at 10k marks.
 TEST(Order, TenThousandShortRandomMarksAtMost80PercentOfGreedy) {
-  const auto items = test::random_segments(10000, 200, 287, 3, 42);
-  const auto greedy = order_greedy(items, {0, 0});
   ImproveReport report;
-  const auto better = improve_order(items, {0, 0}, greedy, ImproveOptions{}, &report);
-  expect_permutation(better, items.size());
-  const double g = travel_length(items, {0, 0}, greedy), b = travel_length(items, {0, 0}, better);
-  EXPECT_LE(b / g, 0.8) << "greedy " << g << " improved " << b;
-  EXPECT_FALSE(report.time_capped);
+  EXPECT_LE(improved_ratio(test::random_segments(10000, 200, 287, 3, 42), report), 0.8);
 }
 
 TEST(Order, ImprovementIsDeterministic) {
