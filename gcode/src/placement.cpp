@@ -88,6 +88,13 @@ BBox margin_box(const Placement& p) {
           p.paper.height - p.margins.bottom};
 }
 
+// Inside the margins and within the machine's reach.
+BBox usable_area(const MachineProfile& m, const Placement& p) {
+  const BBox reach = reach_on_paper(m, p.paper), sheet = margin_box(p);
+  return {std::max(reach.x0, sheet.x0), std::max(reach.y0, sheet.y0), std::min(reach.x1, sheet.x1),
+          std::min(reach.y1, sheet.y1)};
+}
+
 [[noreturn]] void refuse(const char* option, PlacementStatus status, const std::string& detail) {
   throw InputError("", option, std::string(placement_status_description(status)) + detail);
 }
@@ -152,7 +159,8 @@ Placement unplaced(const MachineProfile& machine, const PaperProfile& paper) {
   p.margins = paper.margin;
   p.canvas = {0, 0, paper.width, paper.height};
   p.ink = empty_box();
-  p.usable = reach_on_paper(machine, paper);
+  p.usable = usable_area(machine, p);
+  p.options.paper = paper.name;  // so a hint tries other layouts on this very sheet
   return p;
 }
 
@@ -168,13 +176,12 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, V
   Placement base;
   base.paper = machine.paper(o.paper.empty() ? machine.default_paper : o.paper);
   base.options = o;
+  base.options.paper = base.paper.name;
   base.margins = o.margin_set ? o.margin : base.paper.margin;
   base.canvas = {0, 0, canvas.x, canvas.y};
   base.ink = ink;
   base.centred = o.centre != Centring::none || o.fit;
-  const BBox reach = reach_on_paper(machine, base.paper), sheet = margin_box(base);
-  base.usable = {std::max(reach.x0, sheet.x0), std::max(reach.y0, sheet.y0),
-                 std::min(reach.x1, sheet.x1), std::min(reach.y1, sheet.y1)};
+  base.usable = usable_area(machine, base);
   if (base.usable.x0 >= base.usable.x1 || base.usable.y0 >= base.usable.y1)
     refuse("--margin", PlacementStatus::no_room,
            " (" + base.paper.name + " " + format_number(base.paper.width, 1) + " x " +

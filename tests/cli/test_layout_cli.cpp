@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -146,6 +147,40 @@ TEST(LayoutCli, RolandRefusesTheTopLeftPageButTakesItCentred) {
   EXPECT_EQ(r.code, 0) << r.err;
   std::filesystem::remove(out);
   std::filesystem::remove(scene);
+}
+
+// burin plot on the built-in simulator: the device's executed moves, mapped back to sheet mm by
+// the simulator, show the turned drawing with its ink centred on the sheet, for both dialects.
+TEST(LayoutCli, PlotOnTheSimulatorDrawsThePlacedDrawing) {
+  const std::string scene = landscape_scene(), log = temp("moves.log"), png = temp("p.png");
+  for (const char* machine : {"generic-grbl-servo", "hp7475a"}) {
+    const test::CliRun r =
+        burin("plot " + scene + " --machine " + machine + " --paper A4 --center ink -q --sim-log " +
+              log + " --preview " + png + " --journal " + temp("j.journal"));
+    ASSERT_EQ(r.code, 0) << machine << ": " << r.err;
+    std::istringstream in(read_file(log));
+    std::string line;
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream f(line);
+      long source = 0;
+      std::string pen;
+      double a = 0, b = 0, c = 0, d = 0;
+      ASSERT_TRUE(f >> source >> pen >> a >> b >> c >> d) << line;
+      if (pen != "D") continue;
+      x0 = std::min({x0, a, c}), x1 = std::max({x1, a, c});
+      y0 = std::min({y0, b, d}), y1 = std::max({y1, b, d});
+    }
+    EXPECT_GE(x0, 0) << machine;
+    EXPECT_LE(x1, 210) << machine;
+    EXPECT_GE(y0, 0) << machine;
+    EXPECT_LE(y1, 297) << machine;
+    EXPECT_GT(y1 - y0, 250) << machine;  // the 257 mm side runs down the portrait sheet
+    EXPECT_NEAR((x0 + x1) / 2, 105, 0.5) << machine;
+    EXPECT_NEAR((y0 + y1) / 2, 148.5, 0.5) << machine;
+  }
+  for (const std::string& f : {scene, log, png, temp("j.journal")}) std::filesystem::remove(f);
 }
 
 }  // namespace
