@@ -9,6 +9,11 @@
 namespace burin {
 namespace {
 
+// Where the pen rests before and after the plot, in the plan's sheet mm.
+Vec2 plan_home(const Plan& plan, const MachineProfile& machine) {
+  return home_in_scene(machine, effective_placement(plan.placement, machine).paper);
+}
+
 // Time to run a polyline that starts and ends at rest, with cruise speed v (mm/s) and
 // acceleration a (mm/s^2); corners slow down as GRBL's planner does.
 double polyline_seconds(const Polyline& pts, double v, double a, double junction_deviation) {
@@ -65,7 +70,7 @@ double lift_seconds(const MachineProfile& m, bool up) {
 
 PlanStats compute_stats(const Plan& plan, const MachineProfile& machine) {
   PlanStats s;
-  Vec2 at = home_in_scene(machine, plan.placement.paper);
+  Vec2 at = plan_home(plan, machine);
   for (const PenPath& p : plan.paths) {
     if (p.points.empty()) continue;
     if (p.joined)
@@ -76,8 +81,7 @@ PlanStats compute_stats(const Plan& plan, const MachineProfile& machine) {
       s.pen_down_mm += distance(p.points[i - 1], p.points[i]);
     at = p.points.back();
   }
-  if (!plan.paths.empty())
-    s.pen_up_mm += distance(at, home_in_scene(machine, plan.placement.paper));
+  if (!plan.paths.empty()) s.pen_up_mm += distance(at, plan_home(plan, machine));
   s.estimated_seconds = estimate_seconds(plan, machine);
   return s;
 }
@@ -86,7 +90,7 @@ double estimate_seconds(const Plan& plan, const MachineProfile& machine) {
   const double a = machine.acceleration, jd = machine.junction_deviation;
   const double draw = machine.draw_feed / 60, travel = machine.travel_feed / 60;
   double t = 0;
-  Vec2 at = home_in_scene(machine, plan.placement.paper);
+  Vec2 at = plan_home(plan, machine);
   Polyline down;  // the current pen-down run (merged paths run without stopping)
   auto flush = [&] {
     t += polyline_seconds(down, draw, a, jd);
@@ -107,7 +111,7 @@ double estimate_seconds(const Plan& plan, const MachineProfile& machine) {
   if (!down.empty()) {
     flush();
     t += lift_seconds(machine, true);
-    t += polyline_seconds({at, home_in_scene(machine, plan.placement.paper)}, travel, a, jd);
+    t += polyline_seconds({at, plan_home(plan, machine)}, travel, a, jd);
   }
   return t;
 }

@@ -87,7 +87,7 @@ class GcodeEmitter {
 }  // namespace
 
 std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine) {
-  const PaperProfile& paper = paper_that_fits(plan, machine, Dialect::grbl);
+  const PaperProfile paper = paper_that_fits(plan, machine, Dialect::grbl);
   GcodeEmitter g(machine, paper);
   g.line("; burin: " + machine.name + ", paper " + paper.name + ", " +
              std::to_string(plan.paths.size()) + " pen paths",

@@ -70,7 +70,7 @@ class HpglEmitter {
 }  // namespace
 
 std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machine) {
-  const PaperProfile& paper = paper_that_fits(plan, machine, Dialect::hpgl);
+  const PaperProfile paper = paper_that_fits(plan, machine, Dialect::hpgl);
   HpglEmitter h(machine, paper);
   h.line("IN;", -1);
   int pen = -1;

@@ -161,7 +161,13 @@ Placement unplaced(const MachineProfile& machine, const PaperProfile& paper) {
   p.ink = empty_box();
   p.usable = usable_area(machine, p);
   p.options.paper = paper.name;  // so a hint tries other layouts on this very sheet
+  p.placed = true;
   return p;
+}
+
+Placement effective_placement(const Placement& placement, const MachineProfile& machine) {
+  if (placement.placed) return placement;
+  return unplaced(machine, machine.paper(machine.default_paper));
 }
 
 Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, Vec2 canvas,
@@ -177,6 +183,7 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, V
   base.paper = machine.paper(o.paper.empty() ? machine.default_paper : o.paper);
   base.options = o;
   base.options.paper = base.paper.name;
+  base.placed = true;
   base.margins = o.margin_set ? o.margin : base.paper.margin;
   base.canvas = {0, 0, canvas.x, canvas.y};
   base.ink = ink;

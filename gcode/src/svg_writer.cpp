@@ -6,7 +6,7 @@
 namespace burin {
 
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out) {
-  const PaperProfile& paper = plan.placement.paper;
+  const PaperProfile paper = effective_placement(plan.placement, machine).paper;
   const std::string w = format_number(paper.width, 3), h = format_number(paper.height, 3);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" "

@@ -65,11 +65,12 @@ WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
                              std::string* message) {
   const BBox b = plan_bbox(plan);
   if (b.x0 > b.x1) return WriterStatus::ok;  // nothing to draw
-  const PaperProfile& paper = plan.placement.paper;
-  const Margins& margin = plan.placement.margins;
+  const Placement where = effective_placement(plan.placement, machine);
+  const PaperProfile& paper = where.paper;
+  const Margins& margin = where.margins;
   constexpr double kSlack = 1e-6;  // mm
   auto refuse = [&](WriterStatus status, std::string text) {
-    if (message) *message = text + placement_hint(plan.placement, machine);
+    if (message) *message = text + placement_hint(where, machine);
     return status;
   };
   auto along = [&](double ex, double ey, const char* x, const char* y) {

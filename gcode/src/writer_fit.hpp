@@ -8,9 +8,9 @@
 
 namespace burin {
 
-inline const PaperProfile& paper_that_fits(const Plan& plan, const MachineProfile& machine,
-                                           Dialect dialect) {
-  const PaperProfile& paper = plan.placement.paper;
+inline PaperProfile paper_that_fits(const Plan& plan, const MachineProfile& machine,
+                                    Dialect dialect) {
+  const PaperProfile paper = effective_placement(plan.placement, machine).paper;
   if (machine.dialect != dialect)
     throw InputError(machine.source, "machine.dialect",
                      std::string(writer_status_description(WriterStatus::wrong_dialect)) + ": " +

@@ -59,6 +59,7 @@ struct Placement {
   // What was placed, in scene mm, and how: for messages that suggest another placement.
   BBox canvas, ink;  // ink: bounding box of the marks' outlines; empty (x0 > x1) if no marks
   LayoutOptions options;
+  bool placed = false;  // set by place_drawing() and unplaced(); false in a hand-built Plan
 
   Vec2 apply(Vec2 scene) const;  // scene mm -> paper mm
   BBox apply(BBox scene) const;
@@ -71,6 +72,8 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& opti
                         BBox ink);
 // The plan's placement when there is no layout: the default paper, nothing moved.
 Placement unplaced(const MachineProfile& machine, const PaperProfile& paper);
+// `placement`, or for a hand-built Plan (placed == false) the machine's default paper unmoved.
+Placement effective_placement(const Placement& placement, const MachineProfile& machine);
 
 // "on A4 (210 x 297 mm): turned 90 degrees to fit, centred, scale 0.71".
 std::string placement_summary(const Placement& placement);
