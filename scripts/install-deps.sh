@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libcairo2-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev clang-format                         # fuzzers, sanitizers, style
+  inkscape python3-lxml python3-cssselect python3-tinycss2 python3-numpy  # Inkscape extension (inkex)
 )
 missing=()
 for p in "${packages[@]}"; do

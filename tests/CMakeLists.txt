@@ -33,3 +33,20 @@ endif()
 if(BURIN_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The Inkscape extension (inkscape/) with the real Inkscape and its inkex (tests/inkscape/): a
+# Python unittest whose failure fails ctest. Debian's python3 (the one with python3-lxml) runs it.
+find_program(BURIN_INKSCAPE inkscape)
+find_program(BURIN_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(BURIN_INKSCAPE AND BURIN_SYSTEM_PYTHON)
+  execute_process(COMMAND ${BURIN_INKSCAPE} --system-data-directory
+    OUTPUT_VARIABLE inkscape_data OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  add_test(NAME inkscape_extension
+    COMMAND ${BURIN_SYSTEM_PYTHON} -m unittest -v test_extension
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/inkscape)
+  set_tests_properties(inkscape_extension PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${inkscape_data}/extensions:${PROJECT_SOURCE_DIR}/inkscape;INKSCAPE_EXTENSIONS=${inkscape_data}/extensions;INKSCAPE=${BURIN_INKSCAPE};BURIN_EXE=$<TARGET_FILE:burin>;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(WARNING "inkscape or /usr/bin/python3 missing: the Inkscape extension is not tested "
+    "(scripts/install-deps.sh installs them)")
+endif()

@@ -219,6 +219,8 @@ Built build(const std::string& text, const std::string& file, const SvgImportOpt
     try {
       if (name == "g") {
         if (starts_with_word(el.attribute("inkscape:label").value(), "#")) continue;
+        // burin's own output (the Inkscape extension's "burin marks" layer) is never an input.
+        if (std::string_view(el.attribute("data-burin-role").value()) == "marks") continue;
         const std::size_t index = b.scene["shapes"].size();
         b.scene["shapes"].push_back(
             shape_json(el, frame.to_mm * transform_of(el), index, options.tolerance, b.origins));

@@ -186,6 +186,28 @@ TEST_F(HatchCli, ImportWritesASceneThatLoadsLikeTheDrawing) {
             std::string::npos);
 }
 
+// The Inkscape extension's "burin marks" layer (inkscape/burin_hatch.py) is burin's output: it
+// holds unmarked paths and an attribute no shape may have, so reading it as a shape would fail.
+TEST_F(HatchCli, ImportIgnoresTheMarksLayer) {
+  std::string svg = test::read_file(kData + "/inkscape/torso.svg");
+  svg.insert(
+      svg.rfind("</svg>"),
+      "<g inkscape:groupmode=\"layer\" id=\"burin-marks\" inkscape:label=\"burin marks\" "
+      "data-burin-role=\"marks\" sodipodi:insensitive=\"true\"><g data-burin-source=\"layer1\">"
+      "<path id=\"path9\" style=\"fill:#000000\" d=\"M 1,1 2,1 2,2 Z\"/></g></g>\n");
+  { std::ofstream(out("hatched.svg")) << svg; }
+  const CliRun with_marks = run_burin("import " + out("hatched.svg") + " -o -");
+  ASSERT_EQ(with_marks.code, 0) << with_marks.err;
+  const CliRun without = run_burin("import " + kData + "/inkscape/torso.svg -o -");
+  EXPECT_EQ(with_marks.out, without.out);
+  // The same layer without its role is read, and refused, as a shape.
+  svg.replace(svg.find("data-burin-role=\"marks\""), 23, "");
+  { std::ofstream(out("plain.svg")) << svg; }
+  const CliRun plain = run_burin("import " + out("plain.svg") + " -o -");
+  EXPECT_NE(plain.code, 0);
+  EXPECT_NE(plain.err.find("path9"), std::string::npos) << plain.err;
+}
+
 TEST_F(HatchCli, ImportOfABadDrawingNamesTheElementAndWritesNothing) {
   const CliRun r =
       run_burin("import " + kData + "/inkscape/bad-unmarked.svg -o " + out("scene.json"));

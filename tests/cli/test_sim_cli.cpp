@@ -11,69 +11,17 @@
 #include <sstream>
 #include <thread>
 
+#include "child_support.hpp"
 #include "sim/pty_host.hpp"
-
-extern char** environ;
 
 namespace {
 
 using namespace std::chrono_literals;
+using burin::test::Child;
+using burin::test::spawn;
 
 std::string machine_path(const std::string& name) {
   return std::string(BURIN_SOURCE_DIR) + "/configs/machines/" + name + ".toml";
-}
-
-struct Child {
-  pid_t pid = -1;
-  int out = -1;  // child's stdout
-  ~Child() {
-    if (pid > 0) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, nullptr, 0);
-    }
-    if (out >= 0) ::close(out);
-  }
-  std::string first_line(int ms) {
-    std::string line;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    char c = 0;
-    while (std::chrono::steady_clock::now() < deadline) {
-      pollfd p{out, POLLIN, 0};
-      if (::poll(&p, 1, 10) <= 0) continue;
-      if (::read(out, &c, 1) != 1 || c == '\n') break;
-      line += c;
-    }
-    return line;
-  }
-  // Exit status, or -1 if it did not end within ms.
-  int wait_exit(int ms) {
-    for (int waited = 0; waited < ms; waited += 10) {
-      int status = 0;
-      if (::waitpid(pid, &status, WNOHANG) == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return -1;
-  }
-};
-
-void spawn(Child& child, std::vector<std::string> args) {
-  int fds[2];
-  ASSERT_EQ(::pipe(fds), 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  args.insert(args.begin(), BURIN_EXE);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  ASSERT_EQ(posix_spawn(&child.pid, BURIN_EXE, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  child.out = fds[0];
 }
 
 int run(const std::string& command) {

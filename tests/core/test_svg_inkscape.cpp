@@ -1,6 +1,7 @@
-// A drawing saved by Inkscape 1.2 (tests/data/inkscape/torso.svg: mm document, layers with
-// transforms, relative arcs, a matrix group, basic shapes, a hidden layer) imports to the
-// expected curves; a px document scales by 25.4/96.
+// A drawing written by Inkscape 1.2.2 (tests/data/inkscape/torso.svg, made by regenerate.sh
+// there: mm document, layers with transforms, relative arcs, a matrix group, a rect and an
+// ellipse as Inkscape's Object to Path writes them, a hidden layer) imports to the expected
+// curves; a px document scales by 25.4/96.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,14 +101,14 @@ TEST_F(InkscapeTorso, DataAttributesRotatedRectEllipseHoleAndSkewedBarrier) {
   EXPECT_EQ(s["pen"], 2);
   const auto mask = test::curves(s["mask"]);
   ASSERT_EQ(mask.size(), 2u);
-  ASSERT_EQ(mask[0].size(), 4u);  // the rect: exactly its four rotated corners
+  ASSERT_EQ(mask[0].size(), 4u);  // the rect's path "m 120,150 h 60 v 80 h -60 z": its corners
   const Vec2 corners[] = {{120, 150}, {180, 150}, {180, 230}, {120, 230}};
   for (int i = 0; i < 4; ++i) {
     const Vec2 want = rotate_about(corners[i], {150, 190}, 15);
     EXPECT_NEAR(mask[0][std::size_t(i)].x, want.x, 1e-4);
     EXPECT_NEAR(mask[0][std::size_t(i)].y, want.y, 1e-4);
   }
-  for (Vec2 p : mask[1])  // the ellipse hole, by class="mask"
+  for (Vec2 p : mask[1])  // the ellipse hole (four arcs), by class="mask"
     EXPECT_NEAR(std::pow((p.x - 150) / 10, 2) + std::pow((p.y - 190) / 20, 2), 1, 1e-4);
   const auto barrier = test::curves(s["barriers"])[0];
   const double k = std::tan(10 * std::numbers::pi / 180);
