@@ -17,6 +17,7 @@
 #include <string>
 
 #include "burin/base/error.hpp"
+#include "burin/core/hatch.hpp"
 #include "burin/core/scene_io.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/sim/raster.hpp"
@@ -101,8 +102,9 @@ Update render_preview(const WatchArgs& a, const MachineProfile& machine) {
   plan_options.order = false;
   plan_options.improve = false;
   const Plan plan = plan_marks(marks, machine, plan_options);
-  const sim::Raster raster =
-      sim::render_plan(plan, machine, a.paper, sim::RasterOptions{a.px_per_mm, false});
+  sim::RasterOptions picture{a.px_per_mm, false};
+  picture.fast_png_level = 1;  // the preview is redrawn on every save: speed over file size
+  const sim::Raster raster = sim::render_plan(plan, machine, a.paper, picture);
   raster.save(a.output);
   return {marks.size(), plan.paths.size()};
 }

@@ -13,6 +13,7 @@
 
 #include "burin/base/atomic_file.hpp"
 #include "burin/gcode/machine_map.hpp"
+#include "png_writer.hpp"
 
 namespace burin::sim {
 
@@ -158,8 +159,14 @@ void Raster::save(const std::string& path) const {
       cairo_show_page(cr.get());
     }
     cairo_status_t status = CAIRO_STATUS_SUCCESS;
-    if (ends_with(path, ".png"))
+    if (ends_with(path, ".png") && options_.fast_png_level >= 0) {
+      cairo_surface_flush(surface.get());
+      if (!write_png_fast(out, cairo_image_surface_get_data(surface.get()), width_px_, height_px_,
+                          cairo_image_surface_get_stride(surface.get()), options_.fast_png_level))
+        status = CAIRO_STATUS_WRITE_ERROR;
+    } else if (ends_with(path, ".png")) {
       status = cairo_surface_write_to_png_stream(surface.get(), write_to_stream, &out);
+    }
     cairo_surface_finish(surface.get());
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface.get());
     if (status != CAIRO_STATUS_SUCCESS)

@@ -201,8 +201,9 @@ class InkscapeExtension(unittest.TestCase):
         with open(self.path("m.json")) as f:
             marks = json.load(f)["marks"]
         layer = self.marks_layers(self.hatched)[0]
-        # One user unit is one mm in this document: the layer's transform is the identity.
-        self.assertEqual(layer.get("transform"), "matrix(1,0,0,1,0,0)")
+        # One user unit is one mm in this document: the layer's transform is the identity
+        # (which inkex leaves out).
+        self.assertIn(layer.get("transform"), (None, "matrix(1,0,0,1,0,0)"))
         names = {"layer1": "plate", "layer2": "wheel", "layer3": "star"}
         drawn = 0
         for group in layer.findall("svg:g", NS):
@@ -220,6 +221,35 @@ class InkscapeExtension(unittest.TestCase):
                                     f"{name}: mark point ({x}, {y}) outside its mask's box")
             drawn += len(paths)
         self.assertGreater(drawn, 50)
+
+    def test_px_document_gets_its_marks_scaled_to_user_units(self):
+        # letter-px.svg (written by Inkscape): 96 px per inch user units, a rect mask from
+        # (96, 192) px, 192 x 96 px, i.e. (25.4, 50.8) mm, 50.8 x 25.4 mm.
+        out = self.path("px.svg")
+        run_effect("burin_hatch.py", [f"--burin={BURIN}"],
+                   os.path.join(ROOT, "tests", "data", "inkscape", "letter-px.svg"), out)
+        layer = self.marks_layers(out)[0]
+        k = 96 / 25.4
+        import inkex  # inkex writes the transform its own way (6 digits: 0.3 um on A4)
+        m = inkex.Transform(layer.get("transform")).matrix
+        for got, want in zip(m[0] + m[1], (k, 0, 0, 0, k, 0)):
+            self.assertAlmostEqual(got, want, delta=1e-5)
+        points = [p for path in layer.iter("{%s}path" % NS["svg"])
+                  for p in parse_path_points(path.get("d"))]
+        self.assertGreater(len(points), 20)
+        x0, y0, x1, y1 = bbox(points)  # scene mm, inside the mask but for half a mark width
+        self.assertGreater(x0, 25.4 - 0.3)
+        self.assertLess(x1, 76.2 + 0.3)
+        self.assertGreater(y0, 50.8 - 0.3)
+        self.assertLess(y1, 76.2 + 0.3)
+        self.assertGreater(x1 - x0, 40)  # and it fills it
+
+    def test_install_script_puts_the_extension_in_a_folder(self):
+        dest = self.path("user-extensions")
+        r = run(["bash", os.path.join(ROOT, "scripts", "install-inkscape-extension.sh"), dest])
+        self.assertIn("installed", r.stdout)
+        self.assertEqual(sorted(os.listdir(dest)), sorted(
+            f for f in os.listdir(EXT) if f.startswith("burin_") and f.endswith((".py", ".inx"))))
 
     def test_mark_outlines_have_the_marks_width(self):
         run([BURIN, "hatch", self.doc, "-o", self.path("w.json"), "-q"])

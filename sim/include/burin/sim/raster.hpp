@@ -16,6 +16,9 @@ namespace burin::sim {
 struct RasterOptions {
   double px_per_mm = 10;     // resolution of PNGs and of ink masks
   bool show_travel = false;  // overlay pen-up moves as thin dashed red lines
+  // PNG encoder: -1 = cairo's (smallest files); 0..9 = burin's fast one at that zlib level,
+  // no row filters (burin watch: about 5x less time per preview, files a little larger).
+  int fast_png_level = -1;
 };
 
 class Raster {
