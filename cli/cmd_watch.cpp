@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -89,6 +90,13 @@ class FolderWatch {
   int fd_;
 };
 
+// This process's CPU time: on a busy machine the wall time also counts the wait for a core.
+double cpu_ms() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
 struct Update {
   std::size_t marks = 0, paths = 0;
 };
@@ -128,11 +136,12 @@ void run_watch(const WatchArgs& a) {
     }
     first = false;
     const auto start = Clock::now();
+    const double cpu_start = cpu_ms();
     try {
       const Update u = render_preview(a, machine);
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-      std::printf("update %d: %.1f ms, %zu marks, %zu pen paths -> %s\n", updates + 1, ms, u.marks,
-                  u.paths, a.output.c_str());
+      std::printf("update %d: %.1f ms (cpu %.1f ms), %zu marks, %zu pen paths -> %s\n", updates + 1,
+                  ms, cpu_ms() - cpu_start, u.marks, u.paths, a.output.c_str());
     } catch (const std::runtime_error& e) {  // InputError included; bad_alloc ends the command
       std::printf("update %d: failed, preview kept\n", updates + 1);
       std::fprintf(stderr, "burin watch: error: %s\n", e.what());
@@ -165,9 +174,9 @@ void add_watch_command(CLI::App& app) {
       "Examples:\n"
       "  burin watch configs/scenes/default.json -o preview.png   # open preview.png in a viewer\n"
       "  burin watch drawing.svg -o preview.svg --machine hp7475a\n"
-      "Prints one line per save on stdout: \"update N: T ms, ...\" (T: from the save being seen\n"
-      "to the preview written). A save that fails to load prints the error on stderr, keeps the\n"
-      "last good preview and waits for the next save.");
+      "Prints one line per save on stdout: \"update N: T ms (cpu C ms), ...\" (T: from the save\n"
+      "being seen to the preview written; C: the CPU time of it). A save that fails to load\n"
+      "prints the error on stderr, keeps the last good preview and waits for the next save.");
   cmd->callback([a] { run_watch(*a); });
 }
 

@@ -21,8 +21,13 @@ for _ in $(seq "$n"); do
   cp "$scene" "$tmp/scene.${scene##*.}"
 done
 wait "$pid"
-# Update 1 is the start-up render; the rest followed a save.
-grep -o 'update [0-9]*: [0-9.]* ms' "$tmp/log" | awk 'NR > 1 { print $3 }' | sort -n |
-  awk -v scene="$scene" -v ext="$ext" '{ t[NR] = $1 } END {
-    printf "%s -> .%s: %d saves, min %.1f ms, median %.1f ms, max %.1f ms\n", scene, ext, NR,
-      t[1], (NR % 2 ? t[(NR + 1) / 2] : (t[NR / 2] + t[NR / 2 + 1]) / 2), t[NR] }'
+# Update 1 is the start-up render; the rest followed a save. Wall time and CPU time.
+summary() {  # FIELD LABEL
+  grep -o 'update [0-9]*: [0-9.]* ms (cpu [0-9.]* ms)' "$tmp/log" | awk -v f="$1" 'NR > 1 {
+    gsub(/[()]/, ""); print $f }' | sort -n | awk -v what="$2" '{ t[NR] = $1 } END {
+    printf "  %s: %d saves, min %.1f ms, median %.1f ms, max %.1f ms\n", what, NR, t[1],
+      (NR % 2 ? t[(NR + 1) / 2] : (t[NR / 2] + t[NR / 2 + 1]) / 2), t[NR] }'
+}
+echo "$scene -> preview.$ext:"
+summary 3 "save to preview (wall)"
+summary 6 "CPU time per update   "

@@ -24,6 +24,7 @@ burin_test_suite(core core burin::core nlohmann_json::nlohmann_json)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 burin_test_suite(gcode gcode burin::gcode burin::core)
 burin_test_suite(sim sim burin::sim burin::gcode burin::core)
+target_link_libraries(test_sim PRIVATE PkgConfig::CAIRO)  # reads PNGs back (test_png_writer.cpp)
 burin_test_suite(plotter plotter burin::plotter burin::sim burin::gcode burin::core util)
 burin_test_suite(cli cli burin::core nlohmann_json::nlohmann_json)
 

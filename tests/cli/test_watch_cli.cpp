@@ -37,7 +37,8 @@ class WatchCli : public ::testing::Test {
   fs::path dir_;
 };
 
-const std::regex kDone(R"(update (\d+): ([0-9.]+) ms, (\d+) marks, \d+ pen paths -> .*)");
+const std::regex kDone(
+    R"(update (\d+): ([0-9.]+) ms \(cpu [0-9.]+ ms\), (\d+) marks, \d+ pen paths -> .*)");
 
 TEST_F(WatchCli, HelpHasExamples) {
   const test::CliRun r = run_burin("watch --help");
