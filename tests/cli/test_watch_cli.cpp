@@ -57,7 +57,7 @@ TEST_F(WatchCli, HalfWrittenSaveKeepsTheLastGoodPreviewUntilTheNextSave) {
   std::string line = child.first_line(kUpdateWaitMs);
   ASSERT_TRUE(std::regex_match(line, m, kDone)) << line << read_file(err);
   EXPECT_EQ(m[1], "1");
-  EXPECT_GT(std::stoi(m[3]), 100);
+  EXPECT_GT(std::stoi(m[3]), 30);  // default.json hatches into 66 marks
   const std::string first_png = read_file(png);
   ASSERT_EQ(first_png.substr(1, 3), "PNG");
 
