@@ -108,34 +108,35 @@ class TempDocument:
 
 def run_burin(exe, args, temp, shown_name, stream=False):
     """Runs burin; messages naming the temporary copy name the user's document instead.
-    stream=True relays burin's progress lines to Inkscape's message window as they come.
-    Returns burin's stdout; a failure aborts the effect with burin's message."""
-    cmd = [exe] + args
+    stream=True relays everything burin prints (progress lines, a dry run's estimate) to
+    Inkscape's message window as it comes, through one pipe so neither can fill up and stall.
+    Returns burin's stdout (empty when streamed); a failure aborts the effect with burin's
+    message."""
     try:
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        proc = subprocess.Popen([exe] + args, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT if stream else subprocess.PIPE,
                                 stdin=subprocess.DEVNULL, text=True)
     except OSError as e:
         raise inkex.AbortExtension(f"cannot run {exe}: {e.strerror}")
-    err_lines = []
-    try:
-        if stream:
-            for line in proc.stderr:
-                line = line.rstrip("\n").replace(temp.path, shown_name)
-                err_lines.append(line)
-                inkex.errormsg(line)
-            out = proc.stdout.read()
-            proc.wait(timeout=RUN_TIMEOUT_S)
-        else:
-            out, err = proc.communicate(timeout=RUN_TIMEOUT_S)
-            err_lines = err.replace(temp.path, shown_name).splitlines()
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
-        raise inkex.AbortExtension(f"burin did not finish within {RUN_TIMEOUT_S} s: stopped")
+    with proc:  # closes burin's pipes however this ends
+        out, err_lines = "", []
+        try:
+            if stream:
+                for line in proc.stdout:  # ends when burin does; burin bounds its own waits
+                    inkex.errormsg(line.rstrip("\n").replace(temp.path, shown_name))
+                proc.wait(timeout=RUN_TIMEOUT_S)
+            else:
+                out, err = proc.communicate(timeout=RUN_TIMEOUT_S)
+                err_lines = err.replace(temp.path, shown_name).splitlines()
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+            raise inkex.AbortExtension(f"burin did not finish within {RUN_TIMEOUT_S} s: stopped")
     if proc.returncode != 0:
-        message = "\n".join(l for l in err_lines if l.strip()) or f"exit code {proc.returncode}"
-        raise inkex.AbortExtension(message if not stream else
-                                   f"burin failed (exit code {proc.returncode})")
+        if stream:  # burin's message is already in the window
+            raise inkex.AbortExtension(f"burin failed (exit code {proc.returncode})")
+        raise inkex.AbortExtension("\n".join(l for l in err_lines if l.strip())
+                                   or f"exit code {proc.returncode}")
     return out.replace(temp.path, shown_name)
 
 

@@ -73,10 +73,7 @@ class Plot(inkex.EffectExtension):
         exe = bc.find_burin(self.options.burin)
         name = bc.document_name(self)
         with bc.TempDocument(self.document, name=name) as temp:
-            out = bc.run_burin(exe, plot_arguments(self.options, temp.path), temp, name,
-                               stream=True)
-        if out.strip():  # the dry run's plan and time estimate
-            inkex.errormsg(out.rstrip())
+            bc.run_burin(exe, plot_arguments(self.options, temp.path), temp, name, stream=True)
         return False  # nothing in the document changed
 
     def save(self, stream):
