@@ -14,6 +14,7 @@
 #include "burin/core/scene_io.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"
+#include "plan_fixtures.hpp"
 #include "program_reader.hpp"
 #include "random_paths.hpp"
 
@@ -48,9 +49,9 @@ struct Measured {
   double burin_mm = 0, greedy_mm = 0;
 };
 
-Measured measure(const Plan& plan, const MachineProfile& machine, const std::string& paper) {
+Measured measure(const Plan& plan, const MachineProfile& machine) {
   std::vector<std::string> lines;
-  for (const OutputLine& l : write_gcode(plan, machine, paper)) lines.push_back(l.text);
+  for (const OutputLine& l : write_gcode(plan, machine)) lines.push_back(l.text);
   const test::ReadProgram r = test::read_gcode(lines, machine);
   return {r.strokes.size(), r.pen_up_mm, greedy_pen_up(r.strokes)};
 }
@@ -90,9 +91,9 @@ Measured check_scene(const std::string& name, const std::vector<Mark>& marks, in
   PlanOptions options, unordered;
   options.passes = unordered.passes = passes;
   unordered.order = false;
-  const Plan plan = plan_marks(marks, machine, options);
-  const Plan plain = plan_marks(marks, machine, unordered);
-  const Measured m = measure(plan, machine, paper);
+  const Plan plan = plan_on(marks, machine, paper, options);
+  const Plan plain = plan_on(marks, machine, paper, unordered);
+  const Measured m = measure(plan, machine);
   std::printf("[travel] %-34s pen paths %5zu  burin %9.1f mm  greedy %9.1f mm  ratio %.3f\n",
               name.c_str(), m.pen_paths, m.burin_mm, m.greedy_mm, m.burin_mm / m.greedy_mm);
   EXPECT_LE(m.burin_mm, target * m.greedy_mm + 1e-6) << name;
