@@ -19,7 +19,8 @@ function(burin_test_suite name dir)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 300)
 endfunction()
 
-burin_test_suite(core core burin::core nlohmann_json::nlohmann_json)
+# CGAL: the exact point-in-mask test of the property tests (tests/core/exact_mask.cpp).
+burin_test_suite(core core burin::core nlohmann_json::nlohmann_json CGAL::CGAL)
 # White-box tests of engine internals (tests/core/test_engine_occupancy.cpp).
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 burin_test_suite(gcode gcode burin::gcode burin::core)

@@ -1,13 +1,14 @@
 // Marks JSON and marks SVG writers (burin/core/marks_io.hpp). Numbers are printed with a fixed
-// rule (at most 4 decimals, trailing zeros dropped) so identical marks give identical bytes.
+// rule (at most 4 decimals, trailing zeros dropped; std::to_chars) so identical marks give
+// identical bytes.
 #include "burin/core/marks_io.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "burin/base/error.hpp"
+#include "burin/base/number_format.hpp"
 
 namespace burin {
 
@@ -15,15 +16,14 @@ namespace {
 
 using nlohmann::json;
 
-// 0.1 µm resolution, no exponent, no "-0".
+// 0.1 µm resolution, no exponent, no "-0": rounded to 4 decimals first, then printed with 4
+// decimals (the same bytes the earlier printf rule gave).
+void num(std::string& out, double v) {
+  append_fixed(out, std::round(v * 1e4) / 1e4, 4);
+}
 std::string num(double v) {
-  char buf[40];
-  double r = std::round(v * 1e4) / 1e4;
-  if (r == 0) r = 0;
-  std::snprintf(buf, sizeof buf, "%.4f", r);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
+  std::string s;
+  num(s, v);
   return s;
 }
 
@@ -43,10 +43,15 @@ double finite(const json& v, const std::string& file, const std::string& path) {
 }
 
 void write_polyline_path(std::ostream& out, const Polyline& line, bool closed) {
-  out << "M";
-  for (std::size_t i = 0; i < line.size(); ++i)
-    out << (i ? " " : "") << num(line[i].x) << "," << num(line[i].y);
-  if (closed) out << "Z";
+  std::string d = "M";
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (i) d += ' ';
+    num(d, line[i].x);
+    d += ',';
+    num(d, line[i].y);
+  }
+  if (closed) d += 'Z';
+  out << d;
 }
 
 // One group of unfilled outlines: every shape's mask curves or barrier curves.
@@ -68,12 +73,21 @@ void write_outlines(std::ostream& out, const char* id, const char* colour, const
 void write_marks_json(std::ostream& out, const std::vector<Mark>& marks) {
   out << "{\"burin\": 1, \"marks\": [";
   for (std::size_t m = 0; m < marks.size(); ++m) {
-    out << (m ? ",\n" : "\n") << "{\"shape\": " << json(marks[m].shape).dump() << ", \"points\": [";
+    // One string per mark: a stream insertion per number cost more than the number itself.
+    std::string text = m ? ",\n" : "\n";
+    text += "{\"shape\": " + json(marks[m].shape).dump() + ", \"points\": [";
     const auto& pts = marks[m].points;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      out << (i ? ", " : "") << "[" << num(pts[i].x) << ", " << num(pts[i].y) << ", "
-          << num(pts[i].width) << "]";
-    out << "]}";
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      text += i ? ", [" : "[";
+      num(text, pts[i].x);
+      text += ", ";
+      num(text, pts[i].y);
+      text += ", ";
+      num(text, pts[i].width);
+      text += ']';
+    }
+    text += "]}";
+    out << text;
   }
   out << (marks.empty() ? "" : "\n") << "]}\n";
 }

@@ -1,11 +1,11 @@
 // Shared by the writers: number formatting, fit checks (paper, travel, device window), saving.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <ostream>
 
 #include "burin/base/atomic_file.hpp"
+#include "burin/base/number_format.hpp"
 #include "burin/base/text_table.hpp"
 #include "burin/gcode/machine_map.hpp"
 #include "burin/gcode/writers.hpp"
@@ -48,15 +48,7 @@ const char* writer_status_description(WriterStatus status) {
 }
 
 std::string format_number(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
+  return format_fixed(value, decimals);
 }
 
 WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,

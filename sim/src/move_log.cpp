@@ -1,11 +1,11 @@
 #include "burin/sim/move_log.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "burin/base/atomic_file.hpp"
 #include "burin/base/error.hpp"
+#include "burin/base/number_format.hpp"
 #include "burin/gcode/machine_map.hpp"
 
 namespace burin::sim {
@@ -25,10 +25,14 @@ void write_move_log(const std::string& path, const std::vector<ExecutedMove>& mo
   const std::vector<LoggedMove> logged = to_logged_moves(moves, profile, paper);
   write_file_atomically(path, [&](std::ostream& out) {
     out << "# burin-sim moves v1: source_line pen(U|D) x0 y0 x1 y1 (scene mm)\n";
-    char line[160];
+    std::string line;
     for (const LoggedMove& m : logged) {
-      std::snprintf(line, sizeof line, "%ld %c %.3f %.3f %.3f %.3f\n", m.source_line,
-                    m.pen_down ? 'D' : 'U', m.from.x, m.from.y, m.to.x, m.to.y);
+      line = std::to_string(m.source_line) + (m.pen_down ? " D" : " U");
+      for (double v : {m.from.x, m.from.y, m.to.x, m.to.y}) {
+        line += ' ';
+        append_fixed(line, v, 3);
+      }
+      line += '\n';
       out << line;
     }
   });

@@ -71,3 +71,29 @@ INSTANTIATE_TEST_SUITE_P(Angles, ConstantSquare, ::testing::Values(0.0, 30.0, 45
 
 }  // namespace
 }  // namespace burin::test
+
+namespace burin::test {
+namespace {
+
+// Issue 13: a 100 mm disc with a vortex field, spacing 2 mm (the field @anvaka/streamlines
+// reaches CV 0.002 on). Curved streamlines must keep the spacing as even as straight ones.
+HatchingShape vortex_disc(int res) {
+  HatchingShape s = square_shape(100, res, 2.0, 0.4, 0);
+  s.mask = {circle({50, 50}, 50, 256)};
+  set_directions(s, [](Vec2 p) { return tensor_vec({-(p.y - 50), p.x - 50}); });
+  return s;
+}
+
+TEST(VortexDisc, SpacingIsEven) {
+  const HatchingShape s = vortex_disc(50);
+  const Figures f = measure(s, Seeding::neighbour);
+  print("vortex disc", 0, Seeding::neighbour, f);
+  EXPECT_GT(f.spacing.samples, 1000u);
+  EXPECT_GE(f.spacing.mean, 0.97);
+  EXPECT_LE(f.spacing.mean, 1.05);
+  EXPECT_LE(f.spacing.cv, 0.01);
+  EXPECT_LE(f.cavities, 0.02);
+}
+
+}  // namespace
+}  // namespace burin::test

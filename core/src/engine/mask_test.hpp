@@ -1,7 +1,12 @@
 // Even-odd inside tests and crossings against a shape's mask curves (nested, closed), for
 // seeding, for stopping streamlines that leave the mask and for clipping marks geometrically.
-// Every cell centre's state is found once by a scanline; a point then only counts the mask
-// edges between it and its cell centre, which lie in the cell's (dilated) bin.
+//
+// One definition of "inside" serves tracing and clipping: the crossing number of the ray from p
+// towards +x with the half-open rule (an edge counts if exactly one of its ends lies above p's
+// height). The rule needs no reference point whose own state could be degenerate: mask
+// vertices on the bbox, on cell boundaries or on a streamline's path all get a consistent
+// answer. The ray only meets edges whose height range holds p.y, listed per row band of the
+// grid, so a query reads one band.
 #pragma once
 #include <cstdint>
 
@@ -13,23 +18,28 @@ namespace burin::engine {
 class MaskTest {
  public:
   static constexpr int kMaxCrossings = 64;  // per segment; more ends the run with a status
+  // Parameter slack of a touch (1e-9 of a 100 mm edge is 0.1 nm): far above rounding, far
+  // below anything a pen can draw.
+  static constexpr double kTouchSlack = 1e-9;
 
   void set_geometry(double x0, double y0, double cell, int cols, int rows);
   static std::size_t edge_count(const HatchingShape& shape);
+  // Segment-grid entries (for crossings); the row bands are sized by carve itself.
   std::size_t entries_bound(const HatchingShape& shape) const;
   void carve(Carver& carver, const HatchingShape& shape, std::size_t entry_capacity);
   void build(const HatchingShape& shape);
 
   bool has_mask() const { return edge_count_ > 0; }
   bool inside(Vec2 p) const;
-  // Sorted parameters t in [0, 1] where a->b touches mask edges; count, or -1 if more than
-  // kMaxCrossings (pathological masks).
+  // Sorted parameters t in [0, 1] where a->b touches mask edges (closed, with a slack of
+  // kTouchSlack in both segments' parameters so that an edge end on a->b, or a->b's end on an
+  // edge, is never lost to rounding); count, or -1 if more than kMaxCrossings.
   int crossings(Vec2 a, Vec2 b, double* ts) const;
 
   // Walks a->b from `state` (1 inside, 0 outside, -1 unknown) and calls on_change(t, inside)
-  // where the state changes. The state of each stretch between touches is decided at its
-  // midpoint, so points lying exactly on an edge (a mask edge on the bbox) cannot flip the
-  // parity the wrong way. Returns the state just before b, or -2 on too many crossings.
+  // where the state changes. The state of each stretch between touches is inside() at its
+  // midpoint, so touches that do not cross (a vertex grazed, a point on an edge) change
+  // nothing. Returns the state just before b, or -2 on too many crossings.
   template <class F>
   int walk(Vec2 a, Vec2 b, int state, F&& on_change) const {
     if (edge_count_ == 0) {
@@ -57,13 +67,15 @@ class MaskTest {
  private:
   template <class F>
   static void for_each_edge(const HatchingShape& shape, F&& f);
+  int band_of(double y) const;
+  std::size_t band_entries(const HatchingShape& shape) const;
   SegmentGrid grid_;
   Segment* edges_ = nullptr;
-  std::uint8_t* centre_inside_ = nullptr;  // per cell: is its centre inside the mask
-  std::uint8_t* flips_ = nullptr;          // scanline scratch, cols + 1
+  std::uint32_t* band_start_ = nullptr;  // rows + 1 offsets into band_items_
+  std::uint32_t* band_items_ = nullptr;  // edge ids whose height range meets the band
   std::size_t edge_count_ = 0;
-  double x0_ = 0, y0_ = 0, cell_ = 1;
-  int cols_ = 0, rows_ = 0;
+  double y0_ = 0, inv_cell_ = 1;  // mm, 1/mm
+  int rows_ = 0;
 };
 
 }  // namespace burin::engine

@@ -1,0 +1,65 @@
+// Number formatting of every writer (burin/base/number_format.hpp, issue 13): std::to_chars must
+// give the bytes glibc's printf gave before it (the oracle here), so marks, G-code, HPGL and
+// SVG output stay byte-identical across the change. Random values over many magnitudes and the
+// halfway cases where rounding direction matters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "burin/base/number_format.hpp"
+
+namespace burin {
+namespace {
+
+std::string printf_rule(double v, int decimals) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+TEST(NumberFormat, MatchesPrintfOnRandomValues) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-12, 12), decimals(0, 6);
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    const int d = decimals(rng);
+    ASSERT_EQ(format_fixed(v, d), printf_rule(v, d)) << v << " with " << d << " decimals";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 200000);
+}
+
+TEST(NumberFormat, MatchesPrintfOnHalfwayAndEdgeValues) {
+  // Decimal halfway points are rarely exact in binary; those that are (k + 0.5) / 2^n round to
+  // even in both, the others by their exact binary value.
+  for (int k = -2000; k <= 2000; ++k)
+    for (int d = 0; d <= 4; ++d) {
+      const double v = (k + 0.5) / std::pow(10.0, d);
+      ASSERT_EQ(format_fixed(v, d), printf_rule(v, d)) << v << " with " << d << " decimals";
+      const double w = k / 8.0 + 1.0 / 16;  // exact binary halfway at 3 decimals (x.xxx5)
+      ASSERT_EQ(format_fixed(w, 3), printf_rule(w, 3)) << w;
+    }
+  for (double v : {0.0, -0.0, 1e300, -1e300, 5e-324, 123456789012345678.0, 0.5, 1.5, 2.5})
+    for (int d = 0; d <= 6; ++d) EXPECT_EQ(format_fixed(v, d), printf_rule(v, d)) << v;
+}
+
+TEST(NumberFormat, AppendsWithoutTouchingWhatIsThere) {
+  std::string s = "X";
+  append_fixed(s, 12.5, 3);
+  append_fixed(s, -0.0004, 3);
+  EXPECT_EQ(s, "X12.50");
+}
+
+}  // namespace
+}  // namespace burin
