@@ -101,12 +101,16 @@ void MaskTest::build(const HatchingShape& shape) {
   }
 }
 
-bool MaskTest::inside(Vec2 p) const {
+bool MaskTest::locate(Vec2 p, bool open) const {
   if (edge_count_ == 0) return true;
   const int r = band_of(p.y);
   bool in = false;
   for (std::uint32_t k = band_start_[r]; k < band_start_[r + 1]; ++k) {
     const Segment& e = edges_[band_items_[k]];
+    if (open && cross(e.b - e.a, p - e.a) == 0 && std::min(e.a.x, e.b.x) <= p.x &&
+        p.x <= std::max(e.a.x, e.b.x) && std::min(e.a.y, e.b.y) <= p.y &&
+        p.y <= std::max(e.a.y, e.b.y))
+      return false;
     if ((e.a.y > p.y) == (e.b.y > p.y)) continue;  // half-open: ends at p's height count once
     const Vec2 lo = e.a.y < e.b.y ? e.a : e.b, hi = e.a.y < e.b.y ? e.b : e.a;
     // The edge meets the ray to the right of p: p lies left of lo->hi (hi.y > lo.y).

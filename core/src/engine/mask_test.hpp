@@ -30,7 +30,11 @@ class MaskTest {
   void build(const HatchingShape& shape);
 
   bool has_mask() const { return edge_count_ > 0; }
-  bool inside(Vec2 p) const;
+  bool inside(Vec2 p) const { return locate(p, false); }
+  // Inside and not on any edge: seeds start strictly inside, so a streamline never begins on
+  // the boundary (a seed on a mask edge along the bbox would start a mark that the clip can
+  // keep only as a line on the edge).
+  bool strictly_inside(Vec2 p) const { return locate(p, true); }
   // Sorted parameters t in [0, 1] where a->b touches mask edges (closed, with a slack of
   // kTouchSlack in both segments' parameters so that an edge end on a->b, or a->b's end on an
   // edge, is never lost to rounding); count, or -1 if more than kMaxCrossings.
@@ -68,6 +72,7 @@ class MaskTest {
   template <class F>
   static void for_each_edge(const HatchingShape& shape, F&& f);
   int band_of(double y) const;
+  bool locate(Vec2 p, bool open) const;
   std::size_t band_entries(const HatchingShape& shape) const;
   SegmentGrid grid_;
   Segment* edges_ = nullptr;

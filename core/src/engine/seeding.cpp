@@ -136,7 +136,7 @@ EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
           if (s.valid) d = s.spacing;
         }
       const Vec2 c = p + n * (side * d);
-      if (!shape_.bbox.contains(c) || !mask_.inside(c)) continue;
+      if (!shape_.bbox.contains(c) || !mask_.strictly_inside(c)) continue;
       if (walls != nullptr && walls->blocked(p, c)) continue;
       if (neighbour_tail_ >= plan_.neighbour_capacity) return false;
       neighbours_[neighbour_tail_++] = {static_cast<float>(c.x), static_cast<float>(c.y)};

@@ -66,7 +66,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   // usually rejects this one too without a grid search (the very answer at_least would give).
   const double min_sep = (1 - kEpsilon) * plan_.min_spacing;
   if (data == nullptr && witnessed(p, Occupancy::at_least_radius(min_sep))) return EngineStatus::ok;
-  if (!shape_.bbox.contains(p) || !mask_.inside(p)) return EngineStatus::ok;
+  if (!shape_.bbox.contains(p) || !mask_.strictly_inside(p)) return EngineStatus::ok;
   if (data == nullptr) {
     Vec2 w;
     if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
