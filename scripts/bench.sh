@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Builds the benchmarks in Release and runs them all (or those matching $1, e.g. "engine").
 # Speed is measured here, never in unit tests. Results: out/bench/<name>.json and the console.
+# bench_process is the whole-process row: `burin hatch` on the engine benchmark's square
+# (tests/data/scenes/bench-square-1000.json) writing marks JSON / SVG, to set beside
+# bench_engine's BM_Square1000Diagonal ("./scripts/bench.sh process", "... engine").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

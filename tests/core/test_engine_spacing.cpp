@@ -17,8 +17,8 @@ struct Figures {
   std::size_t marks = 0, points = 0;
 };
 
-Figures measure(const HatchingShape& s, Seeding seeding) {
-  const EngineResult r = run_shape(s, seeding);
+Figures measure(const HatchingShape& s, Seeding seeding, double step = 0) {
+  const EngineResult r = run_shape(s, seeding, step);
   EXPECT_EQ(r.run.status, EngineStatus::ok) << describe(r.run.status);
   Figures f;
   f.spacing = spacing_ratio(s, r.marks);
@@ -87,14 +87,7 @@ HatchingShape vortex_disc(int res) {
 }
 
 Figures measure_vortex(double step) {
-  const HatchingShape s = vortex_disc(50);
-  const EngineResult r = run_shape(s, Seeding::neighbour, step);
-  EXPECT_EQ(r.run.status, EngineStatus::ok) << describe(r.run.status);
-  Figures f;
-  f.spacing = spacing_ratio(s, r.marks);
-  f.cavities = cavity_fraction(s, r.marks);
-  f.marks = r.marks.size();
-  f.points = total_points(r.marks);
+  const Figures f = measure(vortex_disc(50), Seeding::neighbour, step);
   print(step > 0 ? "vortex disc, step 1" : "vortex disc, step 2", 0, Seeding::neighbour, f);
   EXPECT_GT(f.spacing.samples, 1000u);
   EXPECT_GE(f.spacing.mean, 0.97);
