@@ -3,6 +3,7 @@
 // identical bytes.
 #include "burin/core/marks_io.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -17,9 +18,32 @@ namespace {
 using nlohmann::json;
 
 // 0.1 µm resolution, no exponent, no "-0": rounded to 4 decimals first, then printed with 4
-// decimals (the same bytes the earlier printf rule gave).
+// decimals (the same bytes the earlier printf rule gave). Below 1e11 mm the rounded value's
+// own error (half an ulp, < 8e-6) cannot move its 4th decimal, so the digits of the integer
+// round(v * 1e4) are those bytes: printed as integers, 8x fewer instructions than
+// std::to_chars with a precision (callgrind, marks JSON of the benchmark square).
 void num(std::string& out, double v) {
-  append_fixed(out, std::round(v * 1e4) / 1e4, 4);
+  const double n = std::round(v * 1e4);
+  if (!(std::fabs(n) < 1e15)) {
+    append_fixed(out, n / 1e4, 4);
+    return;
+  }
+  long long i = static_cast<long long>(n);
+  if (i < 0) {
+    out += '-';
+    i = -i;
+  }
+  char buf[24];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, i / 10000).ptr);
+  int frac = static_cast<int>(i % 10000), digits = 4;
+  if (frac == 0) return;
+  while (frac % 10 == 0) {
+    frac /= 10;
+    --digits;
+  }
+  out += '.';
+  for (int k = digits - 1; k >= 0; --k, frac /= 10) buf[k] = static_cast<char>('0' + frac % 10);
+  out.append(buf, static_cast<std::size_t>(digits));
 }
 std::string num(double v) {
   std::string s;
