@@ -1,11 +1,11 @@
 #include "burin/sim/move_log.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
 #include "burin/base/atomic_file.hpp"
 #include "burin/base/error.hpp"
-#include "burin/base/number_format.hpp"
 #include "burin/gcode/machine_map.hpp"
 
 namespace burin::sim {
@@ -29,8 +29,10 @@ void write_move_log(const std::string& path, const std::vector<ExecutedMove>& mo
     for (const LoggedMove& m : logged) {
       line = std::to_string(m.source_line) + (m.pen_down ? " D" : " U");
       for (double v : {m.from.x, m.from.y, m.to.x, m.to.y}) {
+        // Exactly 3 decimals, zeros kept (the v1 format's columns), as "%.3f" gave.
+        char b[330];
         line += ' ';
-        append_fixed(line, v, 3);
+        line.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::fixed, 3).ptr);
       }
       line += '\n';
       out << line;
