@@ -4,6 +4,9 @@
 #   scripts/bench.sh planner   pen-path ordering: pen-up ratio to greedy and time for 1k / 10k /
 #                              100k marks (random and hatching-like) and the engine's A3 scene,
 #                              then a summary table (docs/planning.md)
+# bench_process is the whole-process row: `burin hatch` on the engine benchmark's square
+# (tests/data/scenes/bench-square-1000.json) writing marks JSON / SVG, to set beside
+# bench_engine's BM_Square1000Diagonal ("./scripts/bench.sh process", "... engine").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

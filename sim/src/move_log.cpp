@@ -1,6 +1,6 @@
 #include "burin/sim/move_log.hpp"
 
-#include <cstdio>
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
@@ -25,10 +25,16 @@ void write_move_log(const std::string& path, const std::vector<ExecutedMove>& mo
   const std::vector<LoggedMove> logged = to_logged_moves(moves, profile, paper);
   write_file_atomically(path, [&](std::ostream& out) {
     out << "# burin-sim moves v1: source_line pen(U|D) x0 y0 x1 y1 (scene mm)\n";
-    char line[160];
+    std::string line;
     for (const LoggedMove& m : logged) {
-      std::snprintf(line, sizeof line, "%ld %c %.3f %.3f %.3f %.3f\n", m.source_line,
-                    m.pen_down ? 'D' : 'U', m.from.x, m.from.y, m.to.x, m.to.y);
+      line = std::to_string(m.source_line) + (m.pen_down ? " D" : " U");
+      for (double v : {m.from.x, m.from.y, m.to.x, m.to.y}) {
+        // Exactly 3 decimals, zeros kept (the v1 format's columns), as "%.3f" gave.
+        char b[330];
+        line += ' ';
+        line.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::fixed, 3).ptr);
+      }
+      line += '\n';
       out << line;
     }
   });

@@ -17,8 +17,8 @@ struct Figures {
   std::size_t marks = 0, points = 0;
 };
 
-Figures measure(const HatchingShape& s, Seeding seeding) {
-  const EngineResult r = run_shape(s, seeding);
+Figures measure(const HatchingShape& s, Seeding seeding, double step = 0) {
+  const EngineResult r = run_shape(s, seeding, step);
   EXPECT_EQ(r.run.status, EngineStatus::ok) << describe(r.run.status);
   Figures f;
   f.spacing = spacing_ratio(s, r.marks);
@@ -68,6 +68,41 @@ TEST_P(ConstantSquare, GridAndLineSeedingAreMeasured) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, ConstantSquare, ::testing::Values(0.0, 30.0, 45.0, 90.0, 137.0));
+
+}  // namespace
+}  // namespace burin::test
+
+namespace burin::test {
+namespace {
+
+// Issue 13: a 100 mm disc with a vortex field, spacing 2 mm (the field @anvaka/streamlines
+// reaches CV 0.002 on). With the default step (= spacing) the chords of tight circles sag
+// towards their centre and the spacing CV is 0.02; a step of half the spacing (--step 1) meets
+// the target of 0.01.
+HatchingShape vortex_disc(int res) {
+  HatchingShape s = square_shape(100, res, 2.0, 0.4, 0);
+  s.mask = {circle({50, 50}, 50, 256)};
+  set_directions(s, [](Vec2 p) { return tensor_vec({-(p.y - 50), p.x - 50}); });
+  return s;
+}
+
+Figures measure_vortex(double step) {
+  const Figures f = measure(vortex_disc(50), Seeding::neighbour, step);
+  print(step > 0 ? "vortex disc, step 1" : "vortex disc, step 2", 0, Seeding::neighbour, f);
+  EXPECT_GT(f.spacing.samples, 1000u);
+  EXPECT_GE(f.spacing.mean, 0.97);
+  EXPECT_LE(f.spacing.mean, 1.05);
+  EXPECT_LE(f.cavities, 0.02);
+  return f;
+}
+
+TEST(VortexDisc, HalfSpacingStepMeetsTheCvTarget) {
+  EXPECT_LE(measure_vortex(1.0).spacing.cv, 0.01);
+}
+
+TEST(VortexDisc, DefaultStepStaysWithinTheMeasuredCv) {
+  EXPECT_LE(measure_vortex(0).spacing.cv, 0.025);
+}
 
 }  // namespace
 }  // namespace burin::test

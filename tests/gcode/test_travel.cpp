@@ -91,8 +91,8 @@ Measured check_scene(const std::string& name, const std::vector<Mark>& marks, in
   PlanOptions options, unordered;
   options.passes = unordered.passes = passes;
   unordered.order = false;
-  const Plan plan = plan_on(marks, machine, paper, options);
-  const Plan plain = plan_on(marks, machine, paper, unordered);
+  const Plan plan = test::plan_on(marks, machine, paper, options);
+  const Plan plain = test::plan_on(marks, machine, paper, unordered);
   const Measured m = measure(plan, machine);
   std::printf("[travel] %-34s pen paths %5zu  burin %9.1f mm  greedy %9.1f mm  ratio %.3f\n",
               name.c_str(), m.pen_paths, m.burin_mm, m.greedy_mm, m.burin_mm / m.greedy_mm);
