@@ -2,7 +2,8 @@
 """Writes the engine's example scenes (scene JSON v1) into this folder.
 
 Run from anywhere: python3 configs/scenes/generate.py. The scenes reproduce the situations of
-the paper's figures (2, 21, 23-25, 27, 33), the README's default and the A3 benchmark scene.
+the paper's figures (2, 21, 23-25, 27, 33), the README's default, the A3 benchmark scene and the
+occlusion example (docs/scene-format.md).
 Fields that vary are written as grids computed here from a formula per cell centre.
 """
 import json
@@ -205,6 +206,7 @@ def default():
 
 def illustration_a3():
     # Eight shapes over A3 (297 x 420 mm), about 3,500 marks: the scale of the paper's "Breeze".
+    # Later shapes cover earlier ones (the default paint-order occlusion).
     shapes = []
 
     def add(name, mask, spacing, width, direction, barriers=None, res=None):
@@ -234,14 +236,31 @@ def illustration_a3():
         lambda bb, res: scalar_grid(bb, res, lambda x, y: 0.5 - 0.3 * (y - bb[1]) / (bb[3] - bb[1])),
         wavy(15, 60, 5, 5),
         barriers=[[[60, 330], [120, 260], [200, 240]]], res=[80, 40])
+    # Paint order (docs/scene-format.md, "Occlusion"): the ground is painted before the lake,
+    # the tree and the rock, which knock their outlines out of it; the sun sets behind the far
+    # hill and every hill cuts the sky.
+    add("ground", [rect(10, 330, 287, 410)], 0.9, 0.25, wavy(90, 60, 4, 4), res=[90, 24])
     add("lake", [circle(120, 370, 70, n=120, squash=0.45)], 1.44, 0.25, 0)
     add("tree", [blob(60, 300, 32, lobes=5, wobble=0.2)], 1.35, 0.3,
         lambda bb, res: tensor_grid(bb, res, lambda x, y: (x - 60, y - 300 + 0.01)), res=[20, 20])
     add("rock", [[[200, 345], [240, 320], [280, 340], [285, 400], [205, 405]]], 1.53, 0.45, 60,
         barriers=[[[240, 320], [245, 405]]])
-    add("ground", [rect(10, 330, 287, 410), circle(120, 370, 70, n=120, squash=0.45)],
-        0.9, 0.25, wavy(90, 60, 4, 4), res=[90, 24])
     write("illustration-a3.json", (297, 420), shapes)
+
+
+def occlusion():
+    # Paint order (docs/scene-format.md, "Occlusion"): a sun with a 1 mm halo over a sky, a ring
+    # whose hole shows the sky through, and a haze on top that does not occlude.
+    sky = rect(10, 10, 140, 110)
+    sun = circle(100, 45, 22, n=96)
+    ring = [circle(40, 70, 24, n=96), circle(40, 70, 10, n=96)]
+    haze = rect(10, 85, 140, 110)
+    write("occlusion.json", (150, 120), [
+        {"name": "sky", "mask": [sky], "width": 0.3, "spacing": 1.2, "direction": 5},
+        {"name": "sun", "mask": [sun], "width": 0.3, "spacing": 1.4, "direction": 90, "halo": 1.0},
+        {"name": "ring", "mask": ring, "width": 0.3, "spacing": 1.4, "direction": -45},
+        {"name": "haze", "mask": [haze], "occludes": False, "width": 0.2, "spacing": 2.5,
+         "direction": -20}])
 
 
 if __name__ == "__main__":
@@ -254,3 +273,4 @@ if __name__ == "__main__":
     fig33()
     default()
     illustration_a3()
+    occlusion()

@@ -39,6 +39,12 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
   HatchStats total;
   for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
     const HatchingShape& shape = scene.shapes[i];
+    // Loaded shapes always have mask curves; none left means shapes above cover it completely
+    // (resolve_occlusion), while the engine would read "no mask" as "the whole bbox".
+    if (shape.mask.empty()) {
+      if (progress) progress(i + 1, marks.size());
+      continue;
+    }
     EngineOptions eo;
     eo.seeding = options.seeding;
     eo.step = options.step;

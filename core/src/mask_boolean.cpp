@@ -6,7 +6,10 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/convex_hull_2.h>
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace burin {
@@ -70,7 +73,65 @@ std::vector<Polyline> to_mask(const PolygonSet& set) {
   return mask;
 }
 
+// The corners of a regular polygon around the circle of radius r (its edges touch the circle).
+std::vector<Vec2> disc_around(double r) {
+  constexpr int kSides = 64;
+  const double corner = r / std::cos(std::numbers::pi / kSides);
+  std::vector<Vec2> out;
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2 * std::numbers::pi * i / kSides;
+    out.push_back({corner * std::cos(a), corner * std::sin(a)});
+  }
+  return out;
+}
+
+// The region grown by r: itself plus, for every edge, the convex hull of the disc polygon
+// around both ends (region + disc = region + boundary + disc). Only Booleans CGAL already
+// instantiates here: with minkowski_sum_2 this one file compiled for over 17 minutes on the
+// loaded build machine.
+PolygonSet grown(const std::vector<Polyline>& mask, double r) {
+  PolygonSet set = even_odd_region(mask);
+  const std::vector<Vec2> disc = disc_around(r);
+  std::vector<Polygon> capsules;
+  for (const Polyline& curve : mask) {
+    const Polygon poly = to_polygon(curve);
+    for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e) {
+      std::vector<Kernel::Point_2> corners, hull;
+      for (const Kernel::Point_2& end : {e->source(), e->target()})
+        for (Vec2 d : disc)
+          corners.emplace_back(CGAL::to_double(end.x()) + d.x, CGAL::to_double(end.y()) + d.y);
+      CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(hull));
+      capsules.emplace_back(hull.begin(), hull.end());
+    }
+  }
+  set.join(capsules.begin(), capsules.end());
+  return set;
+}
+
 }  // namespace
+
+struct PaintedRegion::Impl {
+  PolygonSet painted;
+};
+
+PaintedRegion::PaintedRegion() : impl_(std::make_unique<Impl>()) {}
+PaintedRegion::~PaintedRegion() = default;
+
+void PaintedRegion::paint(const std::vector<Polyline>& mask, double halo_mm) {
+  impl_->painted.join(halo_mm > 0 ? grown(mask, halo_mm) : even_odd_region(mask));
+}
+
+bool PaintedRegion::empty() const {
+  return impl_->painted.is_empty();
+}
+
+std::vector<Polyline> PaintedRegion::visible_part(const std::vector<Polyline>& mask) const {
+  PolygonSet set = even_odd_region(mask);
+  // Untouched (or only touched along an edge): the curves stay exactly as given, in order.
+  if (!set.do_intersect(impl_->painted)) return mask;
+  set.difference(impl_->painted);
+  return to_mask(set);
+}
 
 std::string closed_curve_problem(const Polyline& curve) {
   return problem_of(to_polygon(curve));

@@ -65,10 +65,25 @@ void check_budget(const HatchingShape& s, const At& at) {
               " (bbox area / (spacing x step))");
 }
 
-HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool creates) {
+// mm; the default halo comes from the scene's own "halo" key.
+double read_halo(const json& v, const At& at) {
+  const double halo = number(v, at);
+  if (!(halo >= 0 && halo <= kMaxHalo))
+    at.fail("expected a halo in mm, 0 ... " + format_number(kMaxHalo) + ", got " +
+            format_number(halo));
+  return halo;
+}
+
+bool read_bool(const json& v, const At& at) {
+  if (!v.is_boolean()) at.fail("expected true or false, got " + type_name(v));
+  return v.get<bool>();
+}
+
+HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool creates,
+                         double scene_halo) {
   expect_keys(v, at,
               {"name", "pen", "mask", "barriers", "bbox", "resolution", "width", "spacing",
-               "direction", "step", "ops"});
+               "direction", "step", "occludes", "halo", "ops"});
   HatchingShape s;
   const json& name = require(v, at, "name");
   if (!name.is_string() || name.get<std::string>().empty())
@@ -123,6 +138,9 @@ HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool c
           .fail("expected a step >= " + format_number(kMinStep) + " mm, got " +
                 format_number(s.step));
   }
+  if (const json* o = find(v, "occludes")) s.occludes = read_bool(*o, at / "occludes");
+  s.halo = scene_halo;
+  if (const json* h = find(v, "halo")) s.halo = read_halo(*h, at / "halo");
   if (!creates) check_budget(s, at);
   return s;
 }
@@ -131,7 +149,7 @@ HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool c
 
 Scene scene_from_json(const json& doc, const std::string& file, const std::string& scene_dir) {
   const At root{&file, ""};
-  expect_keys(doc, root, {"burin", "canvas", "shapes"});
+  expect_keys(doc, root, {"burin", "canvas", "occlusion", "halo", "shapes"});
   const json& version = require(doc, root, "burin");
   if (!version.is_number() || version.get<double>() != 1.0)
     (root / "burin").fail("expected the format version 1, got " + version.dump());
@@ -145,6 +163,13 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
     if (!(d > 0)) at.fail("expected a positive size in mm, got " + format_number(d));
     (key[0] == 'w' ? scene.canvas_width : scene.canvas_height) = d;
   }
+  if (const json* o = find(doc, "occlusion")) {
+    if (!o->is_string() || (*o != "paint-order" && *o != "none"))
+      (root / "occlusion").fail("expected \"paint-order\" or \"none\", got " + o->dump());
+    scene.occlusion = *o == "none" ? Occlusion::none : Occlusion::paint_order;
+  }
+  const json* halo = find(doc, "halo");
+  const double scene_halo = halo ? read_halo(*halo, root / "halo") : 0.0;
   const json& shapes = require(doc, root, "shapes");
   if (!shapes.is_array())
     (root / "shapes").fail("expected an array of shapes, got " + type_name(shapes));
@@ -154,7 +179,8 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
     if (ops && !ops->is_array())
       (at / "ops").fail("expected an array of operations, got " + type_name(*ops));
     const bool creates = ops && ops_create_shape(*ops);
-    HatchingShape base = read_shape(shapes[i], at, scene, creates);
+    HatchingShape base = read_shape(shapes[i], at, scene, creates, scene_halo);
+    base.paint_layer = int(i);  // crosshatch copies inherit it: layers of one shape
     if (!ops) {
       scene.shapes.push_back(std::move(base));
       continue;
@@ -165,6 +191,7 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
       scene.shapes.push_back(std::move(s));
     }
   }
+  resolve_occlusion(scene);
   return scene;
 }
 

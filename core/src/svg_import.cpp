@@ -183,6 +183,75 @@ json shape_json(const pugi::xml_node& layer, const Affine& m, std::size_t index,
   return shape;
 }
 
+bool is_layer(const pugi::xml_node& el) {
+  return std::string_view(el.name()) == "g" &&
+         std::string_view(el.attribute("inkscape:groupmode").value()) == "layer";
+}
+
+// A layer holding Inkscape sub-layers is a folder of shapes, not a shape itself.
+bool is_folder(const pugi::xml_node& el) {
+  if (!is_layer(el)) return false;
+  for (pugi::xml_node child = el.first_child(); child; child = child.next_sibling())
+    if (child.type() == pugi::node_element && !svg::is_hidden(child) && is_layer(child))
+      return true;
+  return false;
+}
+
+// Scene-wide keys on the root element (docs/inkscape.md, "Occlusion").
+void add_document_keys(const pugi::xml_node& root, Built& b, const std::string& file) {
+  try {
+    const json keys = svg::document_params(root);
+    for (const auto& [key, value] : keys.items()) {
+      b.scene[key] = value;
+      b.origins.push_back({"/" + key, "<svg> attribute data-burin-" + key});
+    }
+  } catch (const SvgSyntaxError& e) {
+    throw InputError(file, "<svg>", e.what());
+  }
+}
+
+// The shapes of `parent`'s layers in document order, which is Inkscape's z-order (bottom
+// first); a folder layer's sub-layers take its place in that order.
+void add_layers(const pugi::xml_node& parent, const Affine& m, int depth, double tolerance,
+                Built& b, const std::string& file) {
+  constexpr int kMaxDepth = 100;  // nested folders; deeper is no drawing but an attack
+  if (depth > kMaxDepth)
+    throw InputError(file, svg::describe(parent), "layers nested deeper than 100 levels");
+  for (pugi::xml_node el = parent.first_child(); el; el = el.next_sibling()) {
+    if (el.type() != pugi::node_element || svg::is_hidden(el)) continue;
+    const std::string_view name = el.name();
+    try {
+      if (name == "g") {
+        if (starts_with_word(el.attribute("inkscape:label").value(), "#")) continue;
+        if (depth > 0 && !is_layer(el))
+          throw SvgSyntaxError(
+              "is a group beside sub-layers; move it into the sub-layer of its hatching shape");
+        if (is_folder(el)) {
+          if (svg::has_shape_params(el))
+            throw SvgSyntaxError(
+                "holds sub-layers, so it is no hatching shape: set shape parameters on its "
+                "sub-layers");
+          add_layers(el, m * transform_of(el), depth + 1, tolerance, b, file);
+          continue;
+        }
+        const std::size_t index = b.scene["shapes"].size();
+        b.scene["shapes"].push_back(
+            shape_json(el, m * transform_of(el), index, tolerance, b.origins));
+      } else if (svg::is_geometry(name) || name == "use") {
+        throw SvgSyntaxError(depth == 0 ? "is outside any layer; move it into the layer of its "
+                                          "hatching shape"
+                                        : "is beside sub-layers; move it into the sub-layer of "
+                                          "its hatching shape");
+      }
+    } catch (const SvgSyntaxError& e) {
+      throw InputError(file, svg::describe(el), e.what());
+    } catch (const InputError& e) {
+      if (e.file() == file) throw;
+      throw InputError(file, e.place(), std::string(e.what()).substr(e.place().size() + 2));
+    }
+  }
+}
+
 std::string line_column(const std::string& text, std::ptrdiff_t offset) {
   std::size_t line = 1, column = 1;
   for (std::ptrdiff_t i = 0; i < offset && std::size_t(i) < text.size(); ++i) {
@@ -213,24 +282,8 @@ Built build(const std::string& text, const std::string& file, const SvgImportOpt
   b.scene = {{"burin", 1},
              {"canvas", {{"width", rounded(frame.width_mm)}, {"height", rounded(frame.height_mm)}}},
              {"shapes", json::array()}};
-  for (pugi::xml_node el = root.first_child(); el; el = el.next_sibling()) {
-    if (el.type() != pugi::node_element || svg::is_hidden(el)) continue;
-    const std::string_view name = el.name();
-    try {
-      if (name == "g") {
-        if (starts_with_word(el.attribute("inkscape:label").value(), "#")) continue;
-        const std::size_t index = b.scene["shapes"].size();
-        b.scene["shapes"].push_back(
-            shape_json(el, frame.to_mm * transform_of(el), index, options.tolerance, b.origins));
-      } else if (svg::is_geometry(name) || name == "use") {
-        throw SvgSyntaxError("is outside any layer; move it into the layer of its hatching shape");
-      }
-    } catch (const SvgSyntaxError& e) {
-      throw InputError(file, svg::describe(el), e.what());
-    } catch (const InputError& e) {
-      throw InputError(file, e.place(), std::string(e.what()).substr(e.place().size() + 2));
-    }
-  }
+  add_document_keys(root, b, file);
+  add_layers(root, frame.to_mm, 0, options.tolerance, b, file);
   if (b.scene["shapes"].empty())
     throw InputError(file, "",
                      "no hatching shapes: draw each shape in its own layer (docs/inkscape.md)");

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 #include "svg_geometry.hpp"
 #include "svg_shape_params.hpp"
@@ -40,6 +41,12 @@ std::pair<std::string, json> to_scene_key(const std::string& key, const std::str
   if (key == "spacing" || key == "width" || key == "step") return {key, parse_number(key, value)};
   if (key == "angle") return {"direction", parse_number(key, value)};
   if (key == "pen") return {"pen", parse_int(key, value)};
+  if (key == "halo") return {key, parse_number(key, value)};
+  if (key == "occludes") {
+    if (value == "yes" || value == "true") return {key, true};
+    if (value == "no" || value == "false") return {key, false};
+    throw SvgSyntaxError("occludes: expected yes or no, got \"" + value + "\"");
+  }
   if (key == "resolution") {
     const std::size_t x = value.find_first_of("x,X");
     if (x == std::string::npos)
@@ -47,8 +54,10 @@ std::pair<std::string, json> to_scene_key(const std::string& key, const std::str
     return {"resolution",
             json::array({parse_int(key, value.substr(0, x)), parse_int(key, value.substr(x + 1))})};
   }
-  throw SvgSyntaxError("unknown shape parameter \"" + key +
-                       "\" (expected one of: spacing, width, angle, resolution, pen, step)");
+  throw SvgSyntaxError(
+      "unknown shape parameter \"" + key +
+      "\" (expected one of: spacing, width, angle, resolution, pen, step, occludes, "
+      "halo)");
 }
 
 void set_key(json& keys, const std::string& key, const std::string& value) {
@@ -60,6 +69,22 @@ void set_key(json& keys, const std::string& key, const std::string& value) {
 }
 
 }  // namespace
+
+nlohmann::json document_params(const pugi::xml_node& svg) {
+  json keys = json::object();
+  if (const pugi::xml_attribute o = svg.attribute("data-burin-occlusion"))
+    keys["occlusion"] = o.value();
+  if (const pugi::xml_attribute h = svg.attribute("data-burin-halo"))
+    keys["halo"] = parse_number("data-burin-halo", h.value());
+  return keys;
+}
+
+bool has_shape_params(const pugi::xml_node& layer) {
+  for (const pugi::xml_attribute& a : layer.attributes())
+    if (std::string_view(a.name()).rfind("data-burin-", 0) == 0) return true;
+  return std::string_view(layer.attribute("inkscape:label").value()).find('=') !=
+         std::string_view::npos;
+}
 
 ShapeParams shape_params(const pugi::xml_node& layer, int index) {
   ShapeParams p;

@@ -9,10 +9,17 @@ namespace burin::svg {
 
 struct ShapeParams {
   std::string name;     // label without its key=value words, else the id
-  nlohmann::json keys;  // scene JSON keys: width, spacing, direction, resolution, pen, step
+  nlohmann::json keys;  // scene JSON keys: width, spacing, direction, resolution, pen, step,
+                        // occludes, halo
 };
 
 // Throws SvgSyntaxError naming the bad key or value.
 ShapeParams shape_params(const pugi::xml_node& layer, int index);
+// True when the layer sets any parameter (a data-burin-* attribute or a key=value label word).
+bool has_shape_params(const pugi::xml_node& layer);
+
+// Scene-wide keys from the root element's data-burin-occlusion and data-burin-halo (the scene
+// loader checks their values); throws SvgSyntaxError for a halo that is no number.
+nlohmann::json document_params(const pugi::xml_node& svg);
 
 }  // namespace burin::svg

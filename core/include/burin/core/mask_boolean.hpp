@@ -1,6 +1,7 @@
 // Mask editing (paper 4.2): Boolean set operations on a shape's even-odd mask region, with
 // CGAL (exact predicates and constructions) kept in core/src/mask_boolean.cpp alone.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,31 @@ std::string closed_curve_problem(const Polyline& curve);
 // throws std::invalid_argument naming the curve.
 std::vector<Polyline> mask_union(const std::vector<Polyline>& mask, const Polyline& curve);
 std::vector<Polyline> mask_difference(const std::vector<Polyline>& mask, const Polyline& curve);
+
+// Paint order (occlusion, docs/scene-format.md): the union of the regions painted so far, from
+// the top of the page down. Each region may be grown by a halo so that the marks below keep that
+// much paper between themselves and its outline.
+class PaintedRegion {
+ public:
+  PaintedRegion();
+  ~PaintedRegion();
+  PaintedRegion(const PaintedRegion&) = delete;
+  PaintedRegion& operator=(const PaintedRegion&) = delete;
+
+  // Adds the even-odd region of `mask` grown by `halo_mm` (>= 0) in every direction; a hole of
+  // the mask shrinks by the same amount. The disc of the halo is a 64-gon around the circle,
+  // so every point within halo_mm of the outline is covered (at most 0.12 % more).
+  void paint(const std::vector<Polyline>& mask, double halo_mm);
+  bool empty() const;
+  // The even-odd region of `mask` minus everything painted, as mask_difference() returns it;
+  // empty when the region is covered completely; `mask` itself, unchanged, when no painted
+  // region overlaps it (touching along an edge or at a point is no overlap).
+  std::vector<Polyline> visible_part(const std::vector<Polyline>& mask) const;
+
+ private:
+  struct Impl;  // CGAL's polygon set, kept out of this header
+  std::unique_ptr<Impl> impl_;
+};
 
 // Area (mm^2) of the even-odd region of non-crossing closed curves.
 double mask_area(const std::vector<Polyline>& mask);

@@ -19,6 +19,11 @@ struct HatchingShape {
   std::vector<Polyline> mask;      // closed curves, even-odd, may nest, never intersect
   std::vector<Polyline> barriers;  // open polylines
   double step = 0;                 // mm integration step; 0 = smallest spacing in the field
+  // Paint order (resolve_occlusion): shapes later in the scene cover the ones before them.
+  int paint_layer = -1;  // index of the scene-file shape it came from (crosshatch copies share
+                         // it); -1: a layer of its own
+  bool occludes = true;  // false: sits on top without knocking out what is below (a veil)
+  double halo = 0;       // mm of paper kept between this shape's outline and the marks below
   // Cell geometry helpers.
   double cell_w() const { return bbox.width() / cols; }
   double cell_h() const { return bbox.height() / rows; }
@@ -27,11 +32,21 @@ struct HatchingShape {
   }
 };
 
+enum class Occlusion { paint_order, none };
+
 struct Scene {
   double canvas_width = 210;   // mm
   double canvas_height = 297;  // mm
+  Occlusion occlusion = Occlusion::paint_order;
   std::vector<HatchingShape> shapes;
   std::string source;  // file it was read from, for messages
 };
+
+// Knock-out by paint order (docs/scene-format.md, "Occlusion"): each shape's mask becomes its
+// mask minus the masks (grown by their halo) of every occluding shape painted after it in
+// another paint layer. Fields, bbox and barriers stay as they are; a shape covered completely
+// is left with no mask curves and gets no marks. Does nothing for Occlusion::none.
+// Precondition: every mask is valid (the loaders check it).
+void resolve_occlusion(Scene& scene);
 
 }  // namespace burin
