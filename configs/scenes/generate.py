@@ -204,6 +204,9 @@ def default():
          "spacing": 1.8, "direction": 10}])
 
 
+DENSER = 0.87  # illustration-a3 spacing factor, see add()
+
+
 def illustration_a3():
     # Eight shapes over A3 (297 x 420 mm), about 3,500 marks: the scale of the paper's "Breeze".
     # Later shapes cover earlier ones (the default paint-order occlusion).
@@ -217,6 +220,12 @@ def illustration_a3():
         if barriers:
             s["barriers"] = barriers
         s["spacing"] = spacing(bb, res) if callable(spacing) else spacing
+        # Occlusion hides about an eighth of the page's overlapping hatching; a denser spacing
+        # keeps the scene at the benchmark's ~3,500 marks (tests/core/test_engine_scenes.cpp).
+        if isinstance(s["spacing"], dict):
+            s["spacing"]["values"] = [round(v * DENSER, 4) for v in s["spacing"]["values"]]
+        else:
+            s["spacing"] = round(s["spacing"] * DENSER, 4)
         s["width"] = width(bb, res) if callable(width) else width
         s["direction"] = direction(bb, res) if callable(direction) else direction
         shapes.append(s)

@@ -11,23 +11,11 @@
 
 #include "burin/base/geometry.hpp"
 #include "burin/core/mark.hpp"
+#include "shape_builder.hpp"  // circle(), rectangle()
 
 namespace burin::test {
 
 using nlohmann::json;
-
-inline Polyline disc_curve(Vec2 c, double r, int n = 96) {
-  Polyline p;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n;
-    p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
-  }
-  return p;
-}
-
-inline Polyline rect_curve(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
 
 inline json curve_json(const Polyline& c) {
   json out = json::array();

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "burin/base/error.hpp"
 #include "burin/core/hatch.hpp"
 #include "burin/core/marks_io.hpp"
 #include "burin/core/mask_boolean.hpp"
@@ -26,8 +27,8 @@ Scene load(const json& doc) {
 }
 
 json square_under_disc() {
-  return scene_json({shape_json("square", {rect_curve(20, 20, 180, 180)}, kLowerSpacing, 0),
-                     shape_json("disc", {disc_curve(kCentre, kRadius)}, 3, 90)});
+  return scene_json({shape_json("square", {rectangle(20, 20, 180, 180)}, kLowerSpacing, 0),
+                     shape_json("disc", {circle(kCentre, kRadius)}, 3, 90)});
 }
 
 TEST(Occlusion, DiscKnocksOutTheSquareBelowIt) {
@@ -35,7 +36,7 @@ TEST(Occlusion, DiscKnocksOutTheSquareBelowIt) {
   const std::vector<Mark> marks = hatch_scene(scene, {});
   ASSERT_GT(marks_of(marks, 0), 20u);
   ASSERT_GT(marks_of(marks, 1), 5u);
-  const std::vector<Polyline> disc{disc_curve(kCentre, kRadius)};
+  const std::vector<Polyline> disc{circle(kCentre, kRadius)};
   EXPECT_LT(worst_intrusion(marks, 0, disc, 0), kEps);
   // The disc itself is on top: nothing cuts it.
   EXPECT_NEAR(mask_area(scene.shapes[1].mask), mask_area(disc), 1e-9);
@@ -121,21 +122,23 @@ std::size_t crossings(const std::vector<Mark>& marks, int a, int b) {
 }
 
 TEST(Occlusion, CrosshatchLayersOverlapButTheShapeAboveCutsThemAll) {
-  json lower = shape_json("hatch", {rect_curve(20, 20, 180, 180)}, 4, 0);
+  json lower = shape_json("hatch", {rectangle(20, 20, 180, 180)}, 4, 10);  // off the axes
   lower["ops"] = json::array({{{"op", "crosshatch"}, {"angle", 90}, {"layers", 1}}});
   const Scene scene =
-      load(scene_json({lower, shape_json("disc", {disc_curve(kCentre, kRadius)}, 3, 90)}));
+      load(scene_json({lower, shape_json("disc", {circle(kCentre, kRadius)}, 3, 90)}));
   ASSERT_EQ(scene.shapes.size(), 3u);
   EXPECT_EQ(scene.shapes[0].paint_layer, scene.shapes[1].paint_layer);
   const std::vector<Mark> marks = hatch_scene(scene, {});
   // Each copy keeps the whole visible square: the copies do not knock each other out.
-  const double visible = 160.0 * 160 - mask_area({disc_curve(kCentre, kRadius)});
+  const double visible = 160.0 * 160 - mask_area({circle(kCentre, kRadius)});
   EXPECT_NEAR(mask_area(scene.shapes[0].mask), visible, 1e-6);
   EXPECT_NEAR(mask_area(scene.shapes[1].mask), visible, 1e-6);
-  // 0 and 90 degree layers over the same area cross each other about (160/4)^2 times.
+  // 10 and 100 degree layers over the same area cross each other about (160/4)^2 times.
+  EXPECT_GT(marks_of(marks, 0), 20u);
+  EXPECT_GT(marks_of(marks, 1), 20u);
   EXPECT_GT(crossings(marks, 0, 1), 800u);
   for (int layer : {0, 1})
-    EXPECT_LT(worst_intrusion(marks, layer, {disc_curve(kCentre, kRadius)}, 0), kEps);
+    EXPECT_LT(worst_intrusion(marks, layer, {circle(kCentre, kRadius)}, 0), kEps);
 }
 
 TEST(Occlusion, HaloKeepsTheMarksBelowAwayFromTheEdge) {
@@ -143,7 +146,7 @@ TEST(Occlusion, HaloKeepsTheMarksBelowAwayFromTheEdge) {
     json doc = square_under_disc();
     doc["shapes"][1]["halo"] = halo;
     const std::vector<Mark> marks = hatch_scene(load(doc), {});
-    const std::vector<Polyline> disc{disc_curve(kCentre, kRadius)};
+    const std::vector<Polyline> disc{circle(kCentre, kRadius)};
     EXPECT_LT(worst_intrusion(marks, 0, disc, halo), kEps) << halo;
     // ... and no further than needed: still hatched up to the halo (within one spacing).
     double gap = 0;
@@ -168,9 +171,9 @@ TEST(Occlusion, SceneHaloIsTheDefaultAndAShapeOverridesIt) {
 }
 
 TEST(Occlusion, NestedShapesEachKnockOutOnlyWhatIsAbove) {
-  const std::vector<Polyline> big{disc_curve(kCentre, 40)}, small{disc_curve(kCentre, 15)};
+  const std::vector<Polyline> big{circle(kCentre, 40)}, small{circle(kCentre, 15)};
   const Scene scene =
-      load(scene_json({shape_json("square", {rect_curve(20, 20, 180, 180)}, 2, 0),
+      load(scene_json({shape_json("square", {rectangle(20, 20, 180, 180)}, 2, 0),
                        shape_json("big", big, 2, 90), shape_json("small", small, 1.5, 45)}));
   const std::vector<Mark> marks = hatch_scene(scene, {});
   for (int i : {0, 1, 2}) EXPECT_GT(marks_of(marks, i), 3u) << i;
@@ -182,11 +185,10 @@ TEST(Occlusion, NestedShapesEachKnockOutOnlyWhatIsAbove) {
 }
 
 TEST(Occlusion, TouchingShapesKeepTheirMasksExactly) {
-  const Polyline left = rect_curve(20, 20, 100, 100);
-  const Scene scene =
-      load(scene_json({shape_json("left", {left}, 2, 0),
-                       shape_json("right", {rect_curve(100, 20, 180, 100)}, 2, 90),
-                       shape_json("corner", {rect_curve(100, 100, 150, 150)}, 2, 45)}));
+  const Polyline left = rectangle(20, 20, 100, 100);
+  const Scene scene = load(scene_json(
+      {shape_json("left", {left}, 2, 0), shape_json("right", {rectangle(100, 20, 180, 100)}, 2, 90),
+       shape_json("corner", {rectangle(100, 100, 150, 150)}, 2, 45)}));
   ASSERT_EQ(scene.shapes[0].mask.size(), 1u);
   EXPECT_EQ(scene.shapes[0].mask[0], left);
   const std::vector<Mark> marks = hatch_scene(scene, {});
@@ -194,9 +196,8 @@ TEST(Occlusion, TouchingShapesKeepTheirMasksExactly) {
 }
 
 TEST(Occlusion, AFullyCoveredShapeGetsNoMarksAndNoError) {
-  const Scene scene =
-      load(scene_json({shape_json("hidden", {rect_curve(60, 60, 140, 140)}, 2, 0),
-                       shape_json("cover", {rect_curve(20, 20, 180, 180)}, 2, 90)}));
+  const Scene scene = load(scene_json({shape_json("hidden", {rectangle(60, 60, 140, 140)}, 2, 0),
+                                       shape_json("cover", {rectangle(20, 20, 180, 180)}, 2, 90)}));
   EXPECT_TRUE(scene.shapes[0].mask.empty());
   std::vector<Mark> marks;
   ASSERT_NO_THROW(marks = hatch_scene(scene, {}));
@@ -205,8 +206,8 @@ TEST(Occlusion, AFullyCoveredShapeGetsNoMarksAndNoError) {
 }
 
 TEST(Occlusion, TheShapeBelowShowsThroughAHoleInTheShapeAbove) {
-  const std::vector<Polyline> ring{disc_curve(kCentre, 50), disc_curve(kCentre, 20)};
-  const Scene scene = load(scene_json({shape_json("square", {rect_curve(20, 20, 180, 180)}, 2, 0),
+  const std::vector<Polyline> ring{circle(kCentre, 50), circle(kCentre, 20)};
+  const Scene scene = load(scene_json({shape_json("square", {rectangle(20, 20, 180, 180)}, 2, 0),
                                        shape_json("ring", ring, 2, 90)}));
   const std::vector<Mark> marks = hatch_scene(scene, {});
   EXPECT_LT(worst_intrusion(marks, 0, ring, 0), kEps);
@@ -219,10 +220,10 @@ TEST(Occlusion, TheShapeBelowShowsThroughAHoleInTheShapeAbove) {
 }
 
 TEST(Occlusion, AShapeThatDoesNotOccludeSitsOnTopWithoutCutting) {
-  json veil = shape_json("veil", {disc_curve(kCentre, kRadius)}, 3, 90);
+  json veil = shape_json("veil", {circle(kCentre, kRadius)}, 3, 90);
   veil["occludes"] = false;
-  const std::vector<Polyline> top{rect_curve(90, 90, 170, 170)};
-  const Scene scene = load(scene_json({shape_json("square", {rect_curve(20, 20, 180, 180)}, 2, 0),
+  const std::vector<Polyline> top{rectangle(90, 90, 170, 170)};
+  const Scene scene = load(scene_json({shape_json("square", {rectangle(20, 20, 180, 180)}, 2, 0),
                                        veil, shape_json("top", top, 2, 45)}));
   // The square loses only the top rectangle; the veil is cut by the top rectangle as usual.
   EXPECT_NEAR(mask_area(scene.shapes[0].mask), 160.0 * 160 - 80 * 80, 1e-6);
@@ -246,8 +247,8 @@ TEST(Occlusion, RandomScenesNeverDrawUnderAShapeAbove) {
       const Vec2 c{pos(rng), pos(rng)};
       const double r = size(rng);
       const Polyline curve = unit(rng) < 0.5
-                                 ? disc_curve(c, r, 40)
-                                 : rect_curve(c.x - r, c.y - 0.6 * r, c.x + r, c.y + 0.6 * r);
+                                 ? circle(c, r, 40)
+                                 : rectangle(c.x - r, c.y - 0.6 * r, c.x + r, c.y + 0.6 * r);
       json s = shape_json("s" + std::to_string(i), {curve}, 1.5 + unit(rng), 180 * unit(rng));
       halos.push_back(unit(rng) < 0.4 ? 2 * unit(rng) : 0.0);
       occludes.push_back(unit(rng) < 0.8);
@@ -258,12 +259,13 @@ TEST(Occlusion, RandomScenesNeverDrawUnderAShapeAbove) {
     }
     const std::vector<Mark> marks = hatch_scene(load(scene_json(shapes)), {});
     for (int lower = 0; lower < n; ++lower)
-      for (int upper = lower + 1; upper < n; ++upper)
-        if (occludes[std::size_t(upper)])
-          EXPECT_LT(
-              worst_intrusion(marks, lower, masks[std::size_t(upper)], halos[std::size_t(upper)]),
-              kEps)
-              << "trial " << trial << ": shape " << lower << " under " << upper;
+      for (int upper = lower + 1; upper < n; ++upper) {
+        if (!occludes[std::size_t(upper)]) continue;
+        EXPECT_LT(
+            worst_intrusion(marks, lower, masks[std::size_t(upper)], halos[std::size_t(upper)]),
+            kEps)
+            << "trial " << trial << ": shape " << lower << " under " << upper;
+      }
   }
 }
 
@@ -286,7 +288,7 @@ TEST(Occlusion, BadKeysAreNamed) {
   EXPECT_EQ(error_of(doc), "scene.json: /shapes/1/halo: expected a halo in mm, 0 ... 100, got -1");
   doc = square_under_disc();
   doc["shapes"][0]["occludes"] = 1;
-  EXPECT_EQ(error_of(doc), "scene.json: /shapes/0/occludes: expected true or false, got number");
+  EXPECT_EQ(error_of(doc), "scene.json: /shapes/0/occludes: expected true or false, got a number");
   doc = square_under_disc();
   doc["occlusion"] = "paint-order";
   EXPECT_EQ(error_of(doc), "");

@@ -30,7 +30,7 @@ TEST(SceneErrors, UnknownKeyNamesItsPathAndTheKnownKeys) {
   expect_error_at(R"({"burin": 1, "canvas": {"width": 1, "height": 1, "depth": 1}, "shapes": []})",
                   "/canvas/depth", "unknown key");
   expect_error_at(R"({"burin": 1, "canvas": {"width": 1, "height": 1}, "shapes": [], "x": 0})",
-                  "/x", "unknown key (expected one of: burin, canvas, shapes)");
+                  "/x", "unknown key (expected one of: burin, canvas, occlusion, halo, shapes)");
 }
 
 TEST(SceneErrors, WrongTypesAndMissingKeys) {

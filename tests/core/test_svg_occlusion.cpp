@@ -53,8 +53,8 @@ TEST(SvgOcclusion, SubLayersTakeTheirFoldersPlaceInTheZOrder) {
   EXPECT_EQ(scene.shapes[1].name, "disc");
   EXPECT_EQ(scene.shapes[2].name, "bar");
   // bar cuts the disc (it is later), the top square cuts nothing of the bar, all cut "back".
-  const std::vector<Polyline> bar{rect_curve(90, 10, 110, 190)};
-  const std::vector<Polyline> disc{disc_curve({100, 100}, 40, 360)};
+  const std::vector<Polyline> bar{rectangle(90, 10, 110, 190)};
+  const std::vector<Polyline> disc{circle({100, 100}, 40, 360)};
   EXPECT_NEAR(area(scene, 2), 20.0 * 180, 1e-6);
   EXPECT_LT(area(scene, 1), mask_area(disc) - 20 * 75);
   const std::vector<Mark> marks = hatch_scene(scene, {});
