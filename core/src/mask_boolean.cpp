@@ -101,7 +101,8 @@ PolygonSet grown(const std::vector<Polyline>& mask, double r) {
         for (Vec2 d : disc)
           corners.emplace_back(CGAL::to_double(end.x()) + d.x, CGAL::to_double(end.y()) + d.y);
       CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(hull));
-      capsules.emplace_back(hull.begin(), hull.end());
+      // Far from the origin a tiny halo vanishes in rounding; a degenerate hull adds nothing.
+      if (hull.size() >= 3) capsules.emplace_back(hull.begin(), hull.end());
     }
   }
   set.join(capsules.begin(), capsules.end());
