@@ -24,5 +24,6 @@ void add_import_command(CLI::App& app);   // cmd_import.cpp (burin import drawin
 void add_output_commands(CLI::App& app);  // cmd_output.cpp (burin gcode | hpgl | svg | stats)
 void add_sim_commands(CLI::App& app);     // cmd_sim.cpp    (burin sim | preview)
 void add_plot_commands(CLI::App& app);    // cmd_plot.cpp   (burin plot | ports)
+void add_mcu_commands(CLI::App& app);     // cmd_mcu.cpp    (burin pack | unpack)
 
 }  // namespace burin::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   burin::cli::add_output_commands(app);
   burin::cli::add_sim_commands(app);
   burin::cli::add_plot_commands(app);
+  burin::cli::add_mcu_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

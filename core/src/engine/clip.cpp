@@ -19,7 +19,7 @@ void Engine::emit_range(std::size_t first, std::size_t last) {
     moved = points_[i].x != points_[first].x || points_[i].y != points_[first].y;
   if (!moved) return;
   MarkView view;
-  view.shape = shape_.name.c_str();
+  view.shape = shape_.name;
   view.shape_index = options_.shape_index;
   view.pen = shape_.pen;
   view.points = points_ + first;

@@ -7,7 +7,7 @@
 
 namespace burin {
 
-double engine_step(const HatchingShape& shape, const EngineOptions& options) {
+double engine_step(const ShapeView& shape, const EngineOptions& options) {
   if (options.step > 0) return options.step;
   if (shape.step > 0) return shape.step;
   double lo = 0;
@@ -30,14 +30,14 @@ bool finite(Vec2 p) {
 }
 
 template <class F>
-void for_each_barrier_segment(const HatchingShape& shape, F&& f) {
-  for (const Polyline& b : shape.barriers)
+void for_each_barrier_segment(const ShapeView& shape, F&& f) {
+  for (const std::span<const Vec2> b : shape.barriers)
     for (std::size_t i = 1; i < b.size(); ++i)
       if (!(b[i - 1] == b[i]) && finite(b[i - 1]) && finite(b[i])) f(b[i - 1], b[i]);
 }
 }  // namespace
 
-bool make_plan(const HatchingShape& s, const EngineOptions& options, Plan& plan) {
+bool make_plan(const ShapeView& s, const EngineOptions& options, Plan& plan) {
   const std::size_t cells = std::size_t(std::max(s.cols, 0)) * std::size_t(std::max(s.rows, 0));
   const double W = s.bbox.width(), H = s.bbox.height();
   if (s.cols <= 0 || s.rows <= 0 || !(W > 0) || !(H > 0) || !std::isfinite(W) ||
@@ -153,7 +153,7 @@ EngineStatus Engine::run(const MarkSink& sink) {
 }  // namespace engine
 
 namespace {
-std::size_t layout_size(const HatchingShape& shape, const EngineOptions& options,
+std::size_t layout_size(const ShapeView& shape, const EngineOptions& options,
                         const engine::Plan& plan) {
   engine::Engine e(shape, options, plan);
   e.set_geometry();
@@ -163,13 +163,13 @@ std::size_t layout_size(const HatchingShape& shape, const EngineOptions& options
 }
 }  // namespace
 
-std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options) {
+std::size_t engine_bytes_needed(const ShapeView& shape, const EngineOptions& options) {
   engine::Plan plan;
   if (!engine::make_plan(shape, options, plan)) return 0;
   return layout_size(shape, options, plan);
 }
 
-EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
+EngineRun run_engine(const ShapeView& shape, const EngineOptions& options, void* arena,
                      std::size_t arena_bytes, const MarkSink& sink) {
   EngineRun result;
   engine::Plan plan;

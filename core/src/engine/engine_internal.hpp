@@ -63,7 +63,7 @@ class GridSeeds {
 
 class Engine {
  public:
-  Engine(const HatchingShape& shape, const EngineOptions& options, const Plan& plan)
+  Engine(const ShapeView& shape, const EngineOptions& options, const Plan& plan)
       : shape_(shape), options_(options), plan_(plan) {}
   void set_geometry();
   void carve(Carver& carver);
@@ -92,7 +92,7 @@ class Engine {
   }
   std::size_t field_cell(Vec2 p) const;
 
-  const HatchingShape& shape_;
+  const ShapeView& shape_;
   const EngineOptions& options_;
   const Plan& plan_;
   const MarkSink* sink_ = nullptr;
@@ -132,6 +132,6 @@ class Engine {
 };
 
 // The per-point capacity bound used by make_plan (exposed for tests of the bound).
-bool make_plan(const HatchingShape& shape, const EngineOptions& options, Plan& plan);
+bool make_plan(const ShapeView& shape, const EngineOptions& options, Plan& plan);
 
 }  // namespace burin::engine

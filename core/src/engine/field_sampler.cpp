@@ -20,7 +20,7 @@ bool tensor_direction(double xx, double xy, double yy, Vec2& dir) {
   return true;
 }
 
-void FieldSampler::init(const HatchingShape& shape, const std::uint8_t* dead,
+void FieldSampler::init(const ShapeView& shape, const std::uint8_t* dead,
                         const SegmentGrid* barriers) {
   width_ = shape.width.values.data();
   spacing_ = shape.spacing.values.data();

@@ -5,7 +5,7 @@
 #pragma once
 #include <cstdint>
 
-#include "burin/core/scene.hpp"
+#include "burin/core/shape_view.hpp"
 #include "segment_grid.hpp"
 
 namespace burin::engine {
@@ -23,7 +23,7 @@ bool tensor_direction(double xx, double xy, double yy, Vec2& dir);
 
 class FieldSampler {
  public:
-  void init(const HatchingShape& shape, const std::uint8_t* dead, const SegmentGrid* barriers);
+  void init(const ShapeView& shape, const std::uint8_t* dead, const SegmentGrid* barriers);
   FieldSample sample(Vec2 p) const { return blend(p, true, true); }
   // The same without width and spacing (left 0), for midpoints where only the direction counts.
   FieldSample sample_direction(Vec2 p) const { return blend(p, false, true); }

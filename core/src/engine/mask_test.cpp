@@ -6,8 +6,8 @@
 namespace burin::engine {
 
 template <class F>
-void MaskTest::for_each_edge(const HatchingShape& shape, F&& f) {
-  for (const Polyline& curve : shape.mask) {
+void MaskTest::for_each_edge(const ShapeView& shape, F&& f) {
+  for (const std::span<const Vec2> curve : shape.mask) {
     if (curve.size() < 3) continue;
     for (std::size_t i = 0; i < curve.size(); ++i) {
       const Vec2 a = curve[i], b = curve[(i + 1) % curve.size()];
@@ -28,19 +28,19 @@ void MaskTest::set_geometry(double x0, double y0, double cell, int cols, int row
   grid_.set_geometry(x0, y0, cell, cell, cols, rows);
 }
 
-std::size_t MaskTest::edge_count(const HatchingShape& shape) {
+std::size_t MaskTest::edge_count(const ShapeView& shape) {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2, Vec2) { ++n; });
   return n;
 }
 
-std::size_t MaskTest::entries_bound(const HatchingShape& shape) const {
+std::size_t MaskTest::entries_bound(const ShapeView& shape) const {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2 a, Vec2 b) { n += grid_.entries_bound(a, b); });
   return n;
 }
 
-void MaskTest::carve(Carver& carver, const HatchingShape& shape, std::size_t entry_capacity) {
+void MaskTest::carve(Carver& carver, const ShapeView& shape, std::size_t entry_capacity) {
   edge_count_ = edge_count(shape);
   edges_ = carver.take<Segment>(edge_count_);
   grid_.carve(carver, edge_count_, entry_capacity);
@@ -48,7 +48,7 @@ void MaskTest::carve(Carver& carver, const HatchingShape& shape, std::size_t ent
   flips_ = carver.take<std::uint8_t>(std::size_t(cols_) + 1);
 }
 
-void MaskTest::build(const HatchingShape& shape) {
+void MaskTest::build(const ShapeView& shape) {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2 a, Vec2 b) { edges_[n++] = {a, b}; });
   grid_.build(edges_, edge_count_);

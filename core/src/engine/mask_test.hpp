@@ -5,7 +5,7 @@
 #pragma once
 #include <cstdint>
 
-#include "burin/core/scene.hpp"
+#include "burin/core/shape_view.hpp"
 #include "segment_grid.hpp"
 
 namespace burin::engine {
@@ -15,10 +15,10 @@ class MaskTest {
   static constexpr int kMaxCrossings = 64;  // per segment; more ends the run with a status
 
   void set_geometry(double x0, double y0, double cell, int cols, int rows);
-  static std::size_t edge_count(const HatchingShape& shape);
-  std::size_t entries_bound(const HatchingShape& shape) const;
-  void carve(Carver& carver, const HatchingShape& shape, std::size_t entry_capacity);
-  void build(const HatchingShape& shape);
+  static std::size_t edge_count(const ShapeView& shape);
+  std::size_t entries_bound(const ShapeView& shape) const;
+  void carve(Carver& carver, const ShapeView& shape, std::size_t entry_capacity);
+  void build(const ShapeView& shape);
 
   bool has_mask() const { return edge_count_ > 0; }
   bool inside(Vec2 p) const;
@@ -56,7 +56,7 @@ class MaskTest {
 
  private:
   template <class F>
-  static void for_each_edge(const HatchingShape& shape, F&& f);
+  static void for_each_edge(const ShapeView& shape, F&& f);
   SegmentGrid grid_;
   Segment* edges_ = nullptr;
   std::uint8_t* centre_inside_ = nullptr;  // per cell: is its centre inside the mask

@@ -8,6 +8,7 @@
 #include "burin/core/hatch.hpp"
 #include "burin/core/mark.hpp"
 #include "burin/core/scene.hpp"
+#include "burin/core/shape_view.hpp"
 
 namespace burin {
 
@@ -32,15 +33,22 @@ struct EngineRun {
 
 // Exact number of arena bytes run_engine() carves for this shape and these options;
 // 0 when the shape is invalid (run_engine then reports invalid_shape).
-std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options);
+std::size_t engine_bytes_needed(const ShapeView& shape, const EngineOptions& options);
 
 // Hatches one shape. `arena` must be at least engine_bytes_needed() bytes (any alignment; the
 // engine aligns inside it). Marks are handed to `sink` as they are finished.
-EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
+EngineRun run_engine(const ShapeView& shape, const EngineOptions& options, void* arena,
                      std::size_t arena_bytes, const MarkSink& sink);
 
 // The integration step the engine will use (mm): options.step, else shape.step, else the
 // smallest spacing value of the field.
+double engine_step(const ShapeView& shape, const EngineOptions& options);
+
+// Host-side forms over an owned HatchingShape (core/src/engine_host.cpp): they build the view
+// (copying the curves into flat arrays, which allocates) before the engine starts.
+std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options);
+EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
+                     std::size_t arena_bytes, const MarkSink& sink);
 double engine_step(const HatchingShape& shape, const EngineOptions& options);
 
 }  // namespace burin

@@ -1,0 +1,61 @@
+// A hatching shape as the engine reads it: plain pointers and counts, no owning containers, so
+// the same engine sources run on the host (over a HatchingShape) and on a microcontroller (over
+// a job buffer received on the UART, burin/core/job.hpp) without a heap.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "burin/base/geometry.hpp"
+#include "burin/core/grid.hpp"
+
+namespace burin {
+
+// Curves stored back to back: curve i is points[ends[i-1] .. ends[i]) (ends[-1] = 0).
+struct PolylineList {
+  const Vec2* points = nullptr;
+  const std::uint32_t* ends = nullptr;  // count entries, non-decreasing
+  std::size_t count = 0;
+
+  std::size_t size() const { return count; }
+  std::span<const Vec2> operator[](std::size_t i) const {
+    const std::uint32_t lo = i == 0 ? 0 : ends[i - 1];
+    return {points + lo, ends[i] - lo};
+  }
+  struct iterator {
+    const PolylineList* list;
+    std::size_t i;
+    std::span<const Vec2> operator*() const { return (*list)[i]; }
+    iterator& operator++() {
+      ++i;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return i != o.i; }
+  };
+  iterator begin() const { return {this, 0}; }
+  iterator end() const { return {this, count}; }
+};
+
+template <class T>
+struct GridView {
+  int cols = 0, rows = 0;
+  std::span<const T> values;  // cols * rows, row-major from the top row
+  std::size_t size() const { return values.size(); }
+};
+
+struct ShapeView {
+  const char* name = "";  // NUL-terminated; copied into every MarkView
+  int pen = 1;
+  BBox bbox;                 // mm
+  int cols = 0, rows = 0;    // field resolution
+  GridView<double> width;    // mm
+  GridView<double> spacing;  // mm
+  GridView<Tensor> direction;
+  PolylineList mask;      // closed curves, even-odd
+  PolylineList barriers;  // open polylines
+  double step = 0;        // mm; 0 = smallest spacing
+  double cell_w() const { return bbox.width() / cols; }
+  double cell_h() const { return bbox.height() / rows; }
+};
+
+}  // namespace burin

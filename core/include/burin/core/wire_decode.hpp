@@ -1,0 +1,47 @@
+// Host side of the firmware's wire (burin/core/wire.hpp): the reply frames back into owned
+// marks and the run's figures.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "burin/core/engine_status.hpp"
+#include "burin/core/job.hpp"
+#include "burin/core/mark.hpp"
+#include "burin/core/wire.hpp"
+
+namespace burin {
+
+struct McuShapeResult {
+  EngineStatus status = EngineStatus::ok;
+  std::uint32_t marks = 0, points = 0;
+  std::uint32_t arena_used = 0;    // bytes carved
+  std::uint32_t arena_needed = 0;  // engine_bytes_needed() on the MCU
+};
+
+struct McuRun {
+  JobStatus job_status = JobStatus::ok;
+  std::uint32_t arena_available = 0, job_capacity = 0;  // bytes the firmware has
+  std::vector<Mark> marks;
+  std::vector<McuShapeResult> shapes;
+  bool ended = false;  // an 'E' frame came
+  wire::FirmwareStatus status = wire::FirmwareStatus::ok;
+  std::uint32_t static_bytes = 0, job_bytes = 0, arena_used = 0, stack_bytes = 0;
+  std::uint32_t ticks = 0, tick_hz = 0;  // run time on the board's timer
+  std::string trap;                      // what trapped, if a 'T' frame came
+  // static data + bss + job + largest arena carved + stack high-water (bytes).
+  std::uint64_t ram_bytes() const {
+    return std::uint64_t(static_bytes) + job_bytes + arena_used + stack_bytes;
+  }
+};
+
+// Decodes the firmware's reply stream. `shape_names` (from the job) name the marks. Throws
+// InputError naming `source` and the byte offset on a damaged or unknown frame.
+McuRun decode_frames(const std::vector<std::uint8_t>& bytes,
+                     const std::vector<std::string>& shape_names, const std::string& source);
+
+// The shape names of a job check_job() accepts; throws InputError naming `source` otherwise.
+std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
+                                         const std::string& source);
+
+}  // namespace burin

@@ -1,0 +1,171 @@
+// The job reader, shared by the host and the firmware: bounds-checked, allocation-free, and it
+// never trusts a count before checking it against the bytes that are really there.
+#include <cstring>
+
+#include "burin/core/job.hpp"
+
+namespace burin {
+
+namespace {
+constexpr const char* kDescriptions[] = {
+    "ok",
+    "job truncated: shorter than its header or the length it declares",
+    "not a burin job (magic \"BJOB\" missing)",
+    "unknown job format version",
+    "job length inconsistent (not a multiple of 8, or records do not fill it)",
+    "job CRC-32 mismatch (damaged in transit)",
+    "inconsistent shape record (counts, sizes or name)",
+    "job buffer not 8-byte aligned",
+    "job or its arena larger than the receiver has room for",
+    "seeding method out of range",
+};
+
+std::uint32_t u32_at(const std::uint8_t* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+std::uint16_t u16_at(const std::uint8_t* p) {
+  std::uint16_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+std::int32_t i32_at(const std::uint8_t* p) {
+  std::int32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+double f64_at(const std::uint8_t* p) {
+  double v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+constexpr std::uint64_t pad8(std::uint64_t n) {
+  return (n + 7) / 8 * 8;
+}
+
+// Bytes of curve data for `curves` ends and `points` points (both padded to 8).
+std::uint64_t curve_bytes(std::uint64_t curves, std::uint64_t points) {
+  return pad8(4 * curves) + 16 * points;
+}
+
+// Checks that curves' ends are non-decreasing and end at `points`; ends are 8-aligned.
+bool ends_ok(const std::uint8_t* p, std::uint32_t curves, std::uint32_t points) {
+  std::uint32_t prev = 0;
+  for (std::uint32_t i = 0; i < curves; ++i) {
+    const std::uint32_t e = u32_at(p + 4 * std::size_t(i));
+    if (e < prev || e > points) return false;
+    prev = e;
+  }
+  return prev == points;  // no curves: points must be 0 too
+}
+
+// Parses the record at `offset`; fills `shape` if given. Returns its size, 0 if malformed.
+std::size_t parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end,
+                         ShapeView* shape) {
+  if (end - offset < kJobRecordHeaderBytes) return 0;
+  const std::uint8_t* r = b + offset;
+  const std::uint32_t size = u32_at(r), name_bytes = u32_at(r + 4);
+  const std::int32_t pen = i32_at(r + 8), cols = i32_at(r + 12), rows = i32_at(r + 16);
+  const std::uint32_t mc = u32_at(r + 20), mp = u32_at(r + 24);
+  const std::uint32_t bc = u32_at(r + 28), bp = u32_at(r + 32);
+  if (size % 8 != 0 || size > end - offset || name_bytes == 0 || name_bytes % 8 != 0) return 0;
+  if (cols <= 0 || rows <= 0 || u32_at(r + 36) != 0) return 0;
+  const std::uint64_t cells = std::uint64_t(cols) * std::uint64_t(rows);
+  const std::uint64_t need = kJobRecordHeaderBytes + std::uint64_t(name_bytes) + 40 * cells +
+                             curve_bytes(mc, mp) + curve_bytes(bc, bp);
+  if (need != size) return 0;
+  const std::uint8_t* name = r + kJobRecordHeaderBytes;
+  if (std::memchr(name, 0, name_bytes) == nullptr) return 0;
+  const std::uint8_t* grids = name + name_bytes;
+  const std::uint8_t* mask_ends = grids + 40 * cells;
+  const std::uint8_t* mask_points = mask_ends + pad8(4 * std::uint64_t(mc));
+  const std::uint8_t* barrier_ends = mask_points + 16 * std::uint64_t(mp);
+  const std::uint8_t* barrier_points = barrier_ends + pad8(4 * std::uint64_t(bc));
+  if (!ends_ok(mask_ends, mc, mp) || !ends_ok(barrier_ends, bc, bp)) return 0;
+  if (shape != nullptr) {
+    // Every offset is a multiple of 8 from an 8-aligned base (check_job), so the arrays can be
+    // read in place.
+    const auto* doubles = reinterpret_cast<const double*>(grids);
+    shape->name = reinterpret_cast<const char*>(name);
+    shape->pen = pen;
+    shape->bbox = {f64_at(r + 40), f64_at(r + 48), f64_at(r + 56), f64_at(r + 64)};
+    shape->step = f64_at(r + 72);
+    shape->cols = cols;
+    shape->rows = rows;
+    shape->width = {cols, rows, {doubles, std::size_t(cells)}};
+    shape->spacing = {cols, rows, {doubles + cells, std::size_t(cells)}};
+    shape->direction = {
+        cols, rows, {reinterpret_cast<const Tensor*>(doubles + 2 * cells), std::size_t(cells)}};
+    shape->mask = {reinterpret_cast<const Vec2*>(mask_points),
+                   reinterpret_cast<const std::uint32_t*>(mask_ends), mc};
+    shape->barriers = {reinterpret_cast<const Vec2*>(barrier_points),
+                       reinterpret_cast<const std::uint32_t*>(barrier_ends), bc};
+  }
+  return size;
+}
+}  // namespace
+
+static_assert(sizeof(Tensor) == 24 && sizeof(Vec2) == 16, "job arrays are read in place");
+
+const char* describe(JobStatus status) {
+  const auto i = static_cast<std::size_t>(status);
+  return i < sizeof kDescriptions / sizeof kDescriptions[0] ? kDescriptions[i]
+                                                            : "unknown job status";
+}
+
+std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* bytes, std::size_t n) {
+  // Bitwise: no 1 KiB table in the firmware's RAM, and jobs are checked once.
+  crc = ~crc;
+  for (std::size_t i = 0; i < n; ++i) {
+    crc ^= bytes[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+JobStatus read_job_header(const std::uint8_t* b, std::size_t n, JobHeader& h) {
+  if (n < kJobHeaderBytes) return JobStatus::truncated;
+  if (u32_at(b) != kJobMagic) return JobStatus::bad_magic;
+  h.version = u16_at(b + 4);
+  if (h.version != kJobVersion || u16_at(b + 6) != kJobHeaderBytes) return JobStatus::bad_version;
+  h.total_bytes = u32_at(b + 8);
+  h.shape_count = u32_at(b + 12);
+  h.arena_bytes = u32_at(b + 16);
+  if (h.total_bytes < kJobHeaderBytes || h.total_bytes % 8 != 0) return JobStatus::bad_length;
+  if (b[20] > static_cast<std::uint8_t>(Seeding::neighbour)) return JobStatus::bad_seeding;
+  h.seeding = static_cast<Seeding>(b[20]);
+  for (int i = 21; i < 28; ++i)
+    if (b[i] != 0) return JobStatus::bad_version;  // reserved bytes a later version may use
+  return JobStatus::ok;
+}
+
+JobStatus check_job(const std::uint8_t* b, std::size_t n, JobHeader& h) {
+  if (reinterpret_cast<std::uintptr_t>(b) % 8 != 0) return JobStatus::misaligned;
+  const JobStatus st = read_job_header(b, n, h);
+  if (st != JobStatus::ok) return st;
+  if (n < h.total_bytes) return JobStatus::truncated;
+  std::uint32_t crc = crc32_update(0, b, 28);
+  crc = crc32_update(crc, b + kJobHeaderBytes, h.total_bytes - kJobHeaderBytes);
+  if (crc != u32_at(b + 28)) return JobStatus::bad_crc;
+  std::size_t offset = kJobHeaderBytes;
+  for (std::uint32_t i = 0; i < h.shape_count; ++i) {
+    const std::size_t size = parse_record(b, offset, h.total_bytes, nullptr);
+    if (size == 0) return JobStatus::bad_record;
+    offset += size;
+  }
+  return offset == h.total_bytes ? JobStatus::ok : JobStatus::bad_length;
+}
+
+JobShapes::JobShapes(const std::uint8_t* bytes, const JobHeader& header)
+    : bytes_(bytes), offset_(kJobHeaderBytes), end_(header.total_bytes) {}
+
+bool JobShapes::next(ShapeView& shape) {
+  if (offset_ >= end_) return false;
+  const std::size_t size = parse_record(bytes_, offset_, end_, &shape);
+  if (size == 0) return false;
+  offset_ += size;
+  return true;
+}
+
+}  // namespace burin

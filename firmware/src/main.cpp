@@ -1,0 +1,155 @@
+// The hatching firmware: one job in on the UART, its marks out as frames, then exit (QEMU) —
+// see docs/firmware.md for the protocol. All memory is static: the job buffer, the engine's
+// arena and the stack; the heap traps.
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "board.h"
+#include "burin/core/engine.hpp"
+#include "burin/core/job.hpp"
+#include "burin/core/wire.hpp"
+#include "frames.hpp"
+
+#ifndef BURIN_FW_JOB_BYTES
+#define BURIN_FW_JOB_BYTES (256 * 1024)
+#endif
+#ifndef BURIN_FW_ARENA_BYTES
+#define BURIN_FW_ARENA_BYTES (1024 * 1024)
+#endif
+
+namespace {
+using namespace burin;
+using wire::FirmwareStatus;
+using wire::FrameType;
+
+constexpr std::uint32_t kByteTimeoutTicks = 2 * BOARD_TIMER_HZ;  // 2 s between bytes at most
+
+alignas(64) __attribute__((section(".job_buffer"))) std::uint8_t job[BURIN_FW_JOB_BYTES];
+alignas(64) __attribute__((section(".arena_buffer"))) std::uint8_t arena[BURIN_FW_ARENA_BYTES];
+
+struct Totals {
+  std::uint32_t job_bytes = 0;
+  std::uint32_t arena_used = 0;  // largest arena carved by one shape
+};
+
+// Reads n bytes into dst; false on a silent line.
+bool receive(std::uint8_t* dst, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = board_uart_get(kByteTimeoutTicks);
+    if (c < 0) return false;
+    dst[i] = static_cast<std::uint8_t>(c);
+  }
+  return true;
+}
+
+void send_job_reply(JobStatus st, const JobHeader& h) {
+  fw::Frame f(FrameType::job, 20);
+  f.u8(static_cast<std::uint8_t>(st));
+  f.u8(0);
+  f.u16(0);
+  f.u32(h.shape_count);
+  f.u32(h.arena_bytes);
+  f.u32(sizeof arena);
+  f.u32(sizeof job);
+}
+
+void send_end(FirmwareStatus st, const Totals& t, std::uint32_t ticks) {
+  fw::Frame f(FrameType::end, 28);
+  f.u8(static_cast<std::uint8_t>(st));
+  f.u8(0);
+  f.u16(0);
+  f.u32(board_static_bytes());
+  f.u32(t.job_bytes);
+  f.u32(t.arena_used);
+  f.u32(board_stack_high_water());
+  f.u32(ticks);
+  f.u32(BOARD_TIMER_HZ);
+}
+
+void emit_mark(void* context, const MarkView& m) {
+  const auto count = static_cast<std::uint32_t>(m.count);
+  fw::Frame f(FrameType::mark, 8 + count * wire::kPointBytes);
+  f.u16(static_cast<std::uint16_t>(*static_cast<const int*>(context)));
+  f.u16(static_cast<std::uint16_t>(m.pen));
+  f.u32(count);
+  for (std::size_t i = 0; i < m.count; ++i) {
+    f.f32(static_cast<float>(m.points[i].x));
+    f.f32(static_cast<float>(m.points[i].y));
+    f.f32(static_cast<float>(m.points[i].width));
+  }
+}
+
+// Receives and checks the job; its status (ok or why not) has been replied when this returns.
+JobStatus receive_job(JobHeader& h) {
+  JobStatus st = receive(job, kJobHeaderBytes) ? read_job_header(job, kJobHeaderBytes, h)
+                                               : JobStatus::truncated;
+  if (st == JobStatus::ok && (h.total_bytes > sizeof job || h.arena_bytes > sizeof arena))
+    st = JobStatus::too_big;
+  if (st == JobStatus::ok && !receive(job + kJobHeaderBytes, h.total_bytes - kJobHeaderBytes))
+    st = JobStatus::truncated;
+  if (st == JobStatus::ok) st = check_job(job, h.total_bytes, h);
+  send_job_reply(st, h);
+  return st;
+}
+
+FirmwareStatus hatch_job(const JobHeader& h, Totals& totals) {
+  JobShapes shapes(job, h);
+  ShapeView shape;
+  int index = 0;
+  FirmwareStatus result = FirmwareStatus::ok;
+  while (shapes.next(shape)) {
+    EngineOptions eo;
+    eo.seeding = h.seeding;
+    eo.shape_index = index;
+    const std::size_t needed = engine_bytes_needed(shape, eo);
+    // A shape larger than the arena comes back as arena_exhausted: run_engine checks.
+    const EngineRun run = run_engine(shape, eo, arena, sizeof arena, {&emit_mark, &index});
+    if (run.status != EngineStatus::ok) result = FirmwareStatus::engine_failed;
+    if (run.arena_used > totals.arena_used)
+      totals.arena_used = static_cast<std::uint32_t>(run.arena_used);
+    fw::Frame f(FrameType::shape_done, 20);
+    f.u16(static_cast<std::uint16_t>(index));
+    f.u8(static_cast<std::uint8_t>(run.status));
+    f.u8(0);
+    f.u32(static_cast<std::uint32_t>(run.marks));
+    f.u32(static_cast<std::uint32_t>(run.points));
+    f.u32(static_cast<std::uint32_t>(run.arena_used));
+    f.u32(static_cast<std::uint32_t>(needed));
+    ++index;
+  }
+  return result;
+}
+}  // namespace
+
+extern "C" void board_trap(std::uint32_t code, const char* what) {
+  const std::size_t n = std::strlen(what) + 1;
+  {
+    fw::Frame f(FrameType::trap, static_cast<std::uint32_t>(4 + n));
+    f.u32(code);
+    f.bytes(reinterpret_cast<const std::uint8_t*>(what), n);
+  }
+  send_end(FirmwareStatus::trapped, Totals{}, board_timer_ticks());
+  board_exit(3);
+}
+
+int main() {
+  board_uart_init();
+  board_timer_start();
+#ifdef BURIN_FW_HEAP_SELFTEST
+  // The heap trap's own test (tests/firmware): a call the linker cannot drop.
+  static void* volatile sink = nullptr;
+  sink = std::malloc(16);
+#endif
+  JobHeader h;
+  Totals totals;
+  if (receive_job(h) != JobStatus::ok) {
+    send_end(FirmwareStatus::job_refused, totals, board_timer_ticks());
+    return 1;
+  }
+  totals.job_bytes = h.total_bytes;
+  const std::uint32_t t0 = board_timer_ticks();
+  const FirmwareStatus st = hatch_job(h, totals);
+  send_end(st, totals, board_timer_ticks() - t0);
+  return st == FirmwareStatus::ok ? 0 : 2;
+}
