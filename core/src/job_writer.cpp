@@ -111,6 +111,12 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
   std::uint32_t crc = crc32_update(0, out.bytes.data(), 28);
   crc = crc32_update(crc, out.bytes.data() + kJobHeaderBytes, out.bytes.size() - kJobHeaderBytes);
   out.patch(28, crc);
+  // The reader's limits (finite values, curves near the bbox) hold for every loaded scene; a
+  // job that breaks them is refused here, where the message can still name the scene.
+  JobHeader h;
+  const JobStatus st = check_job(out.bytes.data(), out.bytes.size(), h);
+  if (st != JobStatus::ok)
+    throw std::runtime_error(std::string("job not packable: ") + describe(st));
   return out.bytes;
 }
 

@@ -18,6 +18,7 @@ constexpr const char* kDescriptions[] = {
     "job buffer not 8-byte aligned",
     "job or its arena larger than the receiver has room for",
     "seeding method out of range",
+    "a value not finite, a grid over 4e6 cells, or a curve point far outside the bbox",
 };
 
 std::uint32_t u32_at(const std::uint8_t* p) {
@@ -60,36 +61,67 @@ bool ends_ok(const std::uint8_t* p, std::uint32_t curves, std::uint32_t points) 
   return prev == points;  // no curves: points must be 0 too
 }
 
-// Parses the record at `offset`; fills `shape` if given. Returns its size, 0 if malformed.
-std::size_t parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end,
-                         ShapeView* shape) {
-  if (end - offset < kJobRecordHeaderBytes) return 0;
+bool finite(double v) {
+  return v - v == 0;  // false for inf and NaN; no <cmath> classification needed
+}
+
+bool all_finite(const std::uint8_t* p, std::uint64_t doubles) {
+  for (std::uint64_t i = 0; i < doubles; ++i)
+    if (!finite(f64_at(p + 8 * i))) return false;
+  return true;
+}
+
+// Every point finite and within the bbox grown by kJobCurveReach of its size on each side.
+bool points_near(const std::uint8_t* p, std::uint32_t n, const BBox& box) {
+  const double gx = kJobCurveReach * box.width(), gy = kJobCurveReach * box.height();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double x = f64_at(p + 16 * std::size_t(i)), y = f64_at(p + 16 * std::size_t(i) + 8);
+    if (!(x >= box.x0 - gx && x <= box.x1 + gx && y >= box.y0 - gy && y <= box.y1 + gy))
+      return false;
+  }
+  return true;
+}
+
+enum class Parse { ok, bad_record, bad_value };
+
+// Parses the record at `offset` into `size`; fills `shape` if given.
+Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, ShapeView* shape,
+                   std::size_t& record_size) {
+  if (end - offset < kJobRecordHeaderBytes) return Parse::bad_record;
   const std::uint8_t* r = b + offset;
   const std::uint32_t size = u32_at(r), name_bytes = u32_at(r + 4);
   const std::int32_t pen = i32_at(r + 8), cols = i32_at(r + 12), rows = i32_at(r + 16);
   const std::uint32_t mc = u32_at(r + 20), mp = u32_at(r + 24);
   const std::uint32_t bc = u32_at(r + 28), bp = u32_at(r + 32);
-  if (size % 8 != 0 || size > end - offset || name_bytes == 0 || name_bytes % 8 != 0) return 0;
-  if (cols <= 0 || rows <= 0 || u32_at(r + 36) != 0) return 0;
+  if (size % 8 != 0 || size > end - offset || name_bytes == 0 || name_bytes % 8 != 0)
+    return Parse::bad_record;
+  if (cols <= 0 || rows <= 0 || u32_at(r + 36) != 0) return Parse::bad_record;
   const std::uint64_t cells = std::uint64_t(cols) * std::uint64_t(rows);
+  if (cells > kJobMaxCells) return Parse::bad_value;
   const std::uint64_t need = kJobRecordHeaderBytes + std::uint64_t(name_bytes) + 40 * cells +
                              curve_bytes(mc, mp) + curve_bytes(bc, bp);
-  if (need != size) return 0;
+  if (need != size) return Parse::bad_record;
   const std::uint8_t* name = r + kJobRecordHeaderBytes;
-  if (std::memchr(name, 0, name_bytes) == nullptr) return 0;
+  if (std::memchr(name, 0, name_bytes) == nullptr) return Parse::bad_record;
   const std::uint8_t* grids = name + name_bytes;
   const std::uint8_t* mask_ends = grids + 40 * cells;
   const std::uint8_t* mask_points = mask_ends + pad8(4 * std::uint64_t(mc));
   const std::uint8_t* barrier_ends = mask_points + 16 * std::uint64_t(mp);
   const std::uint8_t* barrier_points = barrier_ends + pad8(4 * std::uint64_t(bc));
-  if (!ends_ok(mask_ends, mc, mp) || !ends_ok(barrier_ends, bc, bp)) return 0;
+  if (!ends_ok(mask_ends, mc, mp) || !ends_ok(barrier_ends, bc, bp)) return Parse::bad_record;
+  const BBox box{f64_at(r + 40), f64_at(r + 48), f64_at(r + 56), f64_at(r + 64)};
+  if (!all_finite(r + 40, 5) || !(box.x0 < box.x1) || !(box.y0 < box.y1) || !finite(box.width()) ||
+      !finite(box.height()) || !(f64_at(r + 72) >= 0) || !all_finite(grids, 5 * cells) ||
+      !points_near(mask_points, mp, box) || !points_near(barrier_points, bp, box))
+    return Parse::bad_value;
+  record_size = size;
   if (shape != nullptr) {
     // Every offset is a multiple of 8 from an 8-aligned base (check_job), so the arrays can be
     // read in place.
     const auto* doubles = reinterpret_cast<const double*>(grids);
     shape->name = reinterpret_cast<const char*>(name);
     shape->pen = pen;
-    shape->bbox = {f64_at(r + 40), f64_at(r + 48), f64_at(r + 56), f64_at(r + 64)};
+    shape->bbox = box;
     shape->step = f64_at(r + 72);
     shape->cols = cols;
     shape->rows = rows;
@@ -102,7 +134,7 @@ std::size_t parse_record(const std::uint8_t* b, std::size_t offset, std::size_t 
     shape->barriers = {reinterpret_cast<const Vec2*>(barrier_points),
                        reinterpret_cast<const std::uint32_t*>(barrier_ends), bc};
   }
-  return size;
+  return Parse::ok;
 }
 }  // namespace
 
@@ -150,8 +182,9 @@ JobStatus check_job(const std::uint8_t* b, std::size_t n, JobHeader& h) {
   if (crc != u32_at(b + 28)) return JobStatus::bad_crc;
   std::size_t offset = kJobHeaderBytes;
   for (std::uint32_t i = 0; i < h.shape_count; ++i) {
-    const std::size_t size = parse_record(b, offset, h.total_bytes, nullptr);
-    if (size == 0) return JobStatus::bad_record;
+    std::size_t size = 0;
+    const Parse p = parse_record(b, offset, h.total_bytes, nullptr, size);
+    if (p != Parse::ok) return p == Parse::bad_value ? JobStatus::bad_value : JobStatus::bad_record;
     offset += size;
   }
   return offset == h.total_bytes ? JobStatus::ok : JobStatus::bad_length;
@@ -162,8 +195,8 @@ JobShapes::JobShapes(const std::uint8_t* bytes, const JobHeader& header)
 
 bool JobShapes::next(ShapeView& shape) {
   if (offset_ >= end_) return false;
-  const std::size_t size = parse_record(bytes_, offset_, end_, &shape);
-  if (size == 0) return false;
+  std::size_t size = 0;
+  if (parse_record(bytes_, offset_, end_, &shape, size) != Parse::ok) return false;
   offset_ += size;
   return true;
 }

@@ -45,7 +45,14 @@ enum class JobStatus : std::uint8_t {
   misaligned = 7,   // the buffer does not start on an 8-byte boundary
   too_big = 8,      // job or arena larger than the receiver has room for
   bad_seeding = 9,  // seeding byte out of range
+  bad_value = 10,   // a number not finite, a grid over 4e6 cells, a point far off the bbox
 };
+
+// Limits the reader enforces (as the scene loader does), so that no job can make the engine's
+// set-up loops run unbounded: grid cells, and how far curves may reach beyond the bbox (in
+// bbox sizes on each side).
+constexpr std::uint64_t kJobMaxCells = 4000000;
+constexpr double kJobCurveReach = 1.0;
 
 const char* describe(JobStatus status);
 

@@ -1,0 +1,207 @@
+// The binary job format: what the writer packs, the shared reader gives back exactly, and the
+// engine hatches from it the same marks as from the scene; damage of any kind is refused with
+// a status (never read past the buffer: the ASan suite runs these too).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "burin/core/engine.hpp"
+#include "burin/core/hatch.hpp"
+#include "burin/core/job.hpp"
+#include "burin/core/job_writer.hpp"
+#include "burin/core/scene_io.hpp"
+#include "shape_builder.hpp"
+
+namespace burin {
+namespace {
+
+std::string scene_file(const char* name) {
+  return std::string(BURIN_SOURCE_DIR) + "/configs/scenes/" + name;
+}
+
+// Job bytes in an 8-aligned buffer, as the firmware receives them.
+struct Aligned {
+  std::vector<double> storage;
+  std::size_t size;
+  explicit Aligned(const std::vector<std::uint8_t>& b) : storage(b.size() / 8 + 1), size(b.size()) {
+    std::memcpy(storage.data(), b.data(), b.size());
+  }
+  std::uint8_t* data() { return reinterpret_cast<std::uint8_t*>(storage.data()); }
+};
+
+void collect(void* ctx, const MarkView& v) {
+  static_cast<std::vector<Mark>*>(ctx)->push_back(owned_mark(v));
+}
+
+// Marks of every shape of an accepted job, hatched from the job's views.
+std::vector<Mark> hatch_job(std::uint8_t* bytes, const JobHeader& h) {
+  std::vector<Mark> marks;
+  JobShapes shapes(bytes, h);
+  ShapeView v;
+  int i = 0;
+  while (shapes.next(v)) {
+    EngineOptions eo;
+    eo.seeding = h.seeding;
+    eo.shape_index = i++;
+    std::vector<std::uint8_t> arena(engine_bytes_needed(v, eo));
+    EXPECT_EQ(run_engine(v, eo, arena.data(), arena.size(), {&collect, &marks}).status,
+              EngineStatus::ok);
+  }
+  return marks;
+}
+
+void expect_same_marks(const std::vector<Mark>& a, const std::vector<Mark>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].shape, b[i].shape);
+    ASSERT_EQ(a[i].points.size(), b[i].points.size());
+    for (std::size_t k = 0; k < a[i].points.size(); ++k) {
+      EXPECT_EQ(a[i].points[k].x, b[i].points[k].x);
+      EXPECT_EQ(a[i].points[k].y, b[i].points[k].y);
+      EXPECT_EQ(a[i].points[k].width, b[i].points[k].width);
+    }
+  }
+}
+
+TEST(Job, RoundTripGivesTheSceneShapesBitForBit) {
+  const Scene scene = load_scene(scene_file("fig02-barrier.json"));
+  Aligned job(pack_job(scene, {}));
+  JobHeader h;
+  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+  EXPECT_EQ(h.total_bytes, job.size);
+  ASSERT_EQ(h.shape_count, scene.shapes.size());
+  JobShapes shapes(job.data(), h);
+  for (const HatchingShape& s : scene.shapes) {
+    ShapeView v;
+    ASSERT_TRUE(shapes.next(v));
+    EXPECT_EQ(std::string(v.name), s.name);
+    EXPECT_EQ(v.pen, s.pen);
+    EXPECT_EQ(v.cols, s.cols);
+    EXPECT_EQ(v.rows, s.rows);
+    EXPECT_EQ(v.bbox.x0, s.bbox.x0);
+    EXPECT_EQ(v.bbox.y1, s.bbox.y1);
+    EXPECT_EQ(v.step, engine_step(s, {}));
+    ASSERT_EQ(v.width.size(), s.width.size());
+    for (std::size_t i = 0; i < s.width.size(); ++i) {
+      EXPECT_EQ(v.width.values[i], s.width.values[i]);
+      EXPECT_EQ(v.spacing.values[i], s.spacing.values[i]);
+      EXPECT_EQ(v.direction.values[i], s.direction.values[i]);
+    }
+    ASSERT_EQ(v.mask.size(), s.mask.size());
+    for (std::size_t c = 0; c < s.mask.size(); ++c) {
+      ASSERT_EQ(v.mask[c].size(), s.mask[c].size());
+      for (std::size_t k = 0; k < s.mask[c].size(); ++k) EXPECT_EQ(v.mask[c][k], s.mask[c][k]);
+    }
+    ASSERT_EQ(v.barriers.size(), s.barriers.size());
+    for (std::size_t c = 0; c < s.barriers.size(); ++c)
+      ASSERT_EQ(v.barriers[c].size(), s.barriers[c].size());
+  }
+  ShapeView extra;
+  EXPECT_FALSE(shapes.next(extra));
+}
+
+TEST(Job, HatchingTheJobGivesTheSameMarksAsHatchingTheScene) {
+  for (const char* file : {"default.json", "fig02-barrier.json", "fig27-secondary-seeds.json"}) {
+    SCOPED_TRACE(file);
+    const Scene scene = load_scene(scene_file(file));
+    for (Seeding seeding : {Seeding::neighbour, Seeding::grid}) {
+      HatchOptions o;
+      o.seeding = seeding;
+      Aligned job(pack_job(scene, o));
+      JobHeader h;
+      ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+      EXPECT_EQ(h.seeding, seeding);
+      expect_same_marks(hatch_scene(scene, o), hatch_job(job.data(), h));
+    }
+  }
+}
+
+TEST(Job, ArenaBytesInTheHeaderIsTheLargestShapeNeed) {
+  const Scene scene = load_scene(scene_file("default.json"));
+  Aligned job(pack_job(scene, {}));
+  JobHeader h;
+  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+  std::size_t largest = 0;
+  for (const HatchingShape& s : scene.shapes)
+    largest = std::max(largest, engine_bytes_needed(s, {}));
+  EXPECT_EQ(h.arena_bytes, largest);
+}
+
+TEST(Job, EveryTruncationIsRefused) {
+  const Scene scene = load_scene(scene_file("default.json"));
+  Aligned job(pack_job(scene, {}));
+  JobHeader h;
+  for (std::size_t n = 0; n < job.size; n += (n < 256 ? 1 : 97))
+    EXPECT_NE(check_job(job.data(), n, h), JobStatus::ok) << n;
+}
+
+TEST(Job, RandomByteDamageIsRefusedByTheCrcOrTheHeaderChecks) {
+  const Scene scene = load_scene(scene_file("fig02-barrier.json"));
+  const std::vector<std::uint8_t> clean = pack_job(scene, {});
+  std::mt19937 rng(14);
+  std::uniform_int_distribution<std::size_t> at(0, clean.size() - 1);
+  std::uniform_int_distribution<int> bit(0, 7);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<std::uint8_t> bad = clean;
+    bad[at(rng)] ^= static_cast<std::uint8_t>(1 << bit(rng));
+    Aligned job(bad);
+    JobHeader h;
+    EXPECT_NE(check_job(job.data(), job.size, h), JobStatus::ok) << trial;
+  }
+}
+
+TEST(Job, HeaderFaultsHaveTheirOwnStatus) {
+  const Scene scene = load_scene(scene_file("fig02-mask.json"));
+  const std::vector<std::uint8_t> clean = pack_job(scene, {});
+  JobHeader h;
+  auto status_after = [&](auto&& damage) {
+    std::vector<std::uint8_t> b = clean;
+    damage(b);
+    Aligned job(b);
+    return check_job(job.data(), job.size, h);
+  };
+  EXPECT_EQ(status_after([](auto& b) { b[0] = 'X'; }), JobStatus::bad_magic);
+  EXPECT_EQ(status_after([](auto& b) { b[4] = 2; }), JobStatus::bad_version);
+  EXPECT_EQ(status_after([](auto& b) { b[8] += 1; }), JobStatus::bad_length);
+  EXPECT_EQ(status_after([](auto& b) { b[20] = 7; }), JobStatus::bad_seeding);
+  EXPECT_EQ(status_after([](auto& b) { b[40] ^= 1; }), JobStatus::bad_crc);
+  Aligned job(clean);
+  EXPECT_EQ(check_job(job.data() + 4, job.size - 4, h), JobStatus::misaligned);
+  EXPECT_STREQ(describe(static_cast<JobStatus>(200)), "unknown job status");
+}
+
+// A record made consistent again (CRC recomputed) but with a value the engine must not see.
+TEST(Job, RecordValuesAreCheckedEvenWithAGoodCrc) {
+  HatchingShape s = test::square_shape(20, 4, 1.0, 0.3, 30);
+  Scene scene;
+  scene.shapes = {s};
+  const std::vector<std::uint8_t> clean = pack_job(scene, {});
+  auto status_with = [&](std::size_t offset, double v) {
+    std::vector<std::uint8_t> b = clean;
+    std::memcpy(b.data() + offset, &v, 8);
+    std::uint32_t crc = crc32_update(0, b.data(), 28);
+    crc = crc32_update(crc, b.data() + kJobHeaderBytes, b.size() - kJobHeaderBytes);
+    std::memcpy(b.data() + 28, &crc, 4);
+    Aligned job(b);
+    JobHeader h;
+    return check_job(job.data(), job.size, h);
+  };
+  const std::size_t record = kJobHeaderBytes, name = record + kJobRecordHeaderBytes;
+  const std::size_t width0 = name + 8, mask_points = width0 + 40 * 16 + 8;
+  EXPECT_EQ(status_with(width0, 0.3), JobStatus::ok);  // the same value: still fine
+  EXPECT_EQ(status_with(width0, std::nan("")), JobStatus::bad_value);
+  EXPECT_EQ(status_with(record + 56, -1.0), JobStatus::bad_value);  // x1 < x0
+  EXPECT_EQ(status_with(mask_points, 1e9), JobStatus::bad_value);   // far off the bbox
+  EXPECT_EQ(status_with(mask_points, 25.0), JobStatus::ok);         // near it
+}
+
+TEST(Job, Crc32MatchesTheStandardCheckValue) {
+  const char* check = "123456789";  // the CRC-32/ISO-HDLC check input
+  EXPECT_EQ(crc32_update(0, reinterpret_cast<const std::uint8_t*>(check), 9), 0xcbf43926u);
+}
+
+}  // namespace
+}  // namespace burin

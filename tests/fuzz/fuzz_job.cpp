@@ -1,0 +1,44 @@
+// libFuzzer: the binary job reader (shared with the firmware) on any byte string either refuses
+// it with a JobStatus or yields shapes whose every array lies inside the buffer; an accepted
+// job's shapes also go through engine_bytes_needed(), which reads all of them. ASan checks the
+// "inside the buffer" part. The CRC would make nearly every mutation a bad_crc, so inputs
+// starting with "BJOB" get their CRC fixed first and the fuzzer reaches the record checks.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "burin/core/engine.hpp"
+#include "burin/core/job.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::vector<double> storage(size / 8 + 1);  // 8-aligned, as the firmware's job buffer
+  auto* b = reinterpret_cast<std::uint8_t*>(storage.data());
+  std::memcpy(b, data, size);
+  if (size >= burin::kJobHeaderBytes) {
+    std::uint32_t total;
+    std::memcpy(&total, b + 8, 4);
+    if (total >= burin::kJobHeaderBytes && total <= size) {
+      std::uint32_t crc = burin::crc32_update(0, b, 28);
+      crc = burin::crc32_update(crc, b + burin::kJobHeaderBytes, total - burin::kJobHeaderBytes);
+      std::memcpy(b + 28, &crc, 4);
+    }
+  }
+  burin::JobHeader h;
+  if (burin::check_job(b, size, h) != burin::JobStatus::ok) return 0;
+  burin::JobShapes shapes(b, h);
+  burin::ShapeView v;
+  std::uint32_t n = 0;
+  while (shapes.next(v)) {
+    ++n;
+    burin::EngineOptions eo;
+    eo.seeding = h.seeding;
+    (void)burin::engine_bytes_needed(v, eo);
+    for (const auto curve : v.mask)
+      for (burin::Vec2 p : curve) (void)p;
+    for (const auto curve : v.barriers)
+      for (burin::Vec2 p : curve) (void)p;
+  }
+  if (n != h.shape_count) __builtin_trap();  // check_job accepted what JobShapes cannot walk
+  return 0;
+}
