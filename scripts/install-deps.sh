@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libcairo2-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev clang-format                         # fuzzers, sanitizers, style
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # firmware/ under QEMU
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,52 @@
+# The firmware under QEMU (docs/firmware.md): built as an external project with the cross
+# toolchain, then run on example scenes with its marks compared to the host's. Skipped (exit
+# 77) only when the cross compiler or QEMU is missing; scripts/install-deps.sh installs both.
+find_program(BURIN_ARM_GXX arm-none-eabi-g++)
+find_program(BURIN_QEMU_ARM qemu-system-arm)
+find_program(BURIN_PYTHON3 python3)
+set(fw_dir ${CMAKE_BINARY_DIR}/firmware-build)
+set(run ${CMAKE_CURRENT_SOURCE_DIR}/run_fw_test.sh)
+set(scenes
+  default ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
+  fig02-barrier ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-barrier.json
+  square-50mm ${PROJECT_SOURCE_DIR}/tests/data/firmware/square-50mm.json)
+
+if(BURIN_ARM_GXX AND BURIN_QEMU_ARM AND BURIN_PYTHON3)
+  include(ExternalProject)
+  ExternalProject_Add(burin_firmware
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
+    BINARY_DIR ${fw_dir}
+    CMAKE_GENERATOR Ninja
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/cmake/arm-none-eabi.cmake
+               -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER}
+               -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND "")
+  add_dependencies(burin_firmware burin)
+  set(ready TRUE)
+else()
+  set(ready FALSE)
+endif()
+
+function(burin_fw_test name)
+  if(ready)
+    add_test(NAME firmware.${name} COMMAND bash ${run} ${ARGN})
+  else()
+    add_test(NAME firmware.${name} COMMAND sh -c
+      "echo 'arm-none-eabi-g++, qemu-system-arm or python3 missing: scripts/install-deps.sh'; exit 77")
+  endif()
+  set_tests_properties(firmware.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500
+    ENVIRONMENT "BURIN=$<TARGET_FILE:burin>;FW_DIR=${fw_dir};ROOT=${PROJECT_SOURCE_DIR};WORK=${CMAKE_CURRENT_BINARY_DIR}/work-${name}")
+endfunction()
+
+list(LENGTH scenes n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET scenes ${i} name)
+  list(GET scenes ${j} file)
+  burin_fw_test(same-marks-${name} same-marks ${file})
+endforeach()
+burin_fw_test(heap-trap heap-trap ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)
+burin_fw_test(arena-too-big too-big ${PROJECT_SOURCE_DIR}/configs/scenes/illustration-a3.json)
+burin_fw_test(damaged-job damaged ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# One firmware test under QEMU (tests/firmware/CMakeLists.txt sets BURIN, FW_DIR, ROOT, WORK):
+#   same-marks SCENE  the MCU's marks equal the host's (counts; x, y, width within 1e-3 mm)
+#   heap-trap SCENE   the image with a malloc() at start ends with a trap frame naming it
+#   too-big SCENE     a job whose arena exceeds the firmware's is refused with too_big
+#   damaged SCENE     a job with one flipped byte is refused with a CRC mismatch
+set -euo pipefail
+mode=$1 scene=$2
+mkdir -p "$WORK"
+job=$WORK/job.bin reply=$WORK/reply.bin
+"$BURIN" pack "$scene" -o "$job"
+qemu() { bash "$ROOT/scripts/qemu-fw.sh" "$FW_DIR/$1.elf" "$2" "$reply"; }
+expect_refusal() {  # unpack must fail and say $1
+  if "$BURIN" unpack "$reply" --job "$job" >"$WORK/unpack.out" 2>&1; then
+    echo "unpack accepted the reply"; cat "$WORK/unpack.out"; exit 1
+  fi
+  cat "$WORK/unpack.out"
+  grep -q "$1" "$WORK/unpack.out" || { echo "expected: $1"; exit 1; }
+}
+case $mode in
+  same-marks)
+    "$BURIN" hatch "$scene" -o "$WORK/host.json" -q
+    qemu burin_fw "$job"
+    "$BURIN" unpack "$reply" --job "$job" -o "$WORK/mcu.json" --icount-shift 0
+    python3 "$ROOT/scripts/compare-marks.py" "$WORK/host.json" "$WORK/mcu.json" 1e-3 ;;
+  heap-trap)
+    if qemu burin_fw_heap_selftest "$job"; then echo "QEMU exit 0 despite malloc"; exit 1; fi
+    expect_refusal "trapped: malloc" ;;
+  too-big)
+    if qemu burin_fw "$job"; then echo "QEMU exit 0 for a job too big"; exit 1; fi
+    expect_refusal "larger than the receiver has room for" ;;
+  damaged)
+    # Flip one bit in the middle of the job (python3: no binary patching in plain shell).
+    python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); b[len(b)//2]^=4; open(p,'wb').write(b)" "$job"
+    if qemu burin_fw "$job"; then echo "QEMU exit 0 for a damaged job"; exit 1; fi
+    # unpack cannot read the damaged job's names either; the firmware's own verdict is in the
+    # reply's 'J' frame, checked through a clean job with the same shapes.
+    "$BURIN" pack "$scene" -o "$job"
+    expect_refusal "CRC-32 mismatch" ;;
+  *) echo "unknown mode $mode"; exit 2 ;;
+esac
