@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "burin/core/shape_view_host.hpp"
 #include "shape_builder.hpp"
 
 namespace {
@@ -134,7 +135,11 @@ TEST(EngineAlloc, CountingCatchesAnAllocation) {
 }
 
 TEST(EngineAlloc, FullGenerationWithBarriersAllocatesNothing) {
-  const HatchingShape s = scene_with_barriers();
+  const HatchingShape shape = scene_with_barriers();
+  // The engine proper runs on a view (as on the MCU); building the view over a HatchingShape
+  // flattens its curves, which allocates, and happens before the engine starts.
+  const HostShapeView view(shape);
+  const ShapeView& s = view.view();
   for (Seeding seeding : {Seeding::neighbour, Seeding::grid, Seeding::line}) {
     EngineOptions o;
     o.seeding = seeding;
