@@ -10,6 +10,7 @@ packages=(
   clang-14 libclang-rt-14-dev clang-format                         # fuzzers, sanitizers, style
   hp2xx                                                            # independent HP-GL reader (layout tests)
   inkscape python3-lxml python3-cssselect python3-tinycss2 python3-numpy  # Inkscape extension (inkex)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # firmware/ under QEMU
 )
 missing=()
 for p in "${packages[@]}"; do

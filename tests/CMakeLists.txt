@@ -52,3 +52,4 @@ else()
   message(WARNING "inkscape or /usr/bin/python3 missing: the Inkscape extension is not tested "
     "(scripts/install-deps.sh installs them)")
 endif()
+add_subdirectory(firmware)

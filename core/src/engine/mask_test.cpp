@@ -25,8 +25,8 @@ double touch_param(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
 }  // namespace
 
 template <class F>
-void MaskTest::for_each_edge(const HatchingShape& shape, F&& f) {
-  for (const Polyline& curve : shape.mask) {
+void MaskTest::for_each_edge(const ShapeView& shape, F&& f) {
+  for (const std::span<const Vec2> curve : shape.mask) {
     if (curve.size() < 3) continue;
     for (std::size_t i = 0; i < curve.size(); ++i) {
       const Vec2 a = curve[i], b = curve[(i + 1) % curve.size()];
@@ -51,19 +51,19 @@ int MaskTest::band_of(double y) const {
   return std::clamp(floor_int((y - y0_) * inv_cell_), 0, rows_ - 1);
 }
 
-std::size_t MaskTest::edge_count(const HatchingShape& shape) {
+std::size_t MaskTest::edge_count(const ShapeView& shape) {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2, Vec2) { ++n; });
   return n;
 }
 
-std::size_t MaskTest::entries_bound(const HatchingShape& shape) const {
+std::size_t MaskTest::entries_bound(const ShapeView& shape) const {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2 a, Vec2 b) { n += grid_.entries_bound(a, b); });
   return n;
 }
 
-std::size_t MaskTest::band_entries(const HatchingShape& shape) const {
+std::size_t MaskTest::band_entries(const ShapeView& shape) const {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2 a, Vec2 b) {
     n += std::size_t(band_of(std::max(a.y, b.y)) - band_of(std::min(a.y, b.y)) + 1);
@@ -71,7 +71,7 @@ std::size_t MaskTest::band_entries(const HatchingShape& shape) const {
   return n;
 }
 
-void MaskTest::carve(Carver& carver, const HatchingShape& shape, std::size_t entry_capacity) {
+void MaskTest::carve(Carver& carver, const ShapeView& shape, std::size_t entry_capacity) {
   edge_count_ = edge_count(shape);
   edges_ = carver.take<Segment>(edge_count_);
   grid_.carve(carver, edge_count_, entry_capacity);
@@ -79,7 +79,7 @@ void MaskTest::carve(Carver& carver, const HatchingShape& shape, std::size_t ent
   band_items_ = carver.take<std::uint32_t>(band_entries(shape));
 }
 
-void MaskTest::build(const HatchingShape& shape) {
+void MaskTest::build(const ShapeView& shape) {
   std::size_t n = 0;
   for_each_edge(shape, [&](Vec2 a, Vec2 b) { edges_[n++] = {a, b}; });
   grid_.build(edges_, edge_count_);

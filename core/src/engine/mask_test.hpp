@@ -10,7 +10,7 @@
 #pragma once
 #include <cstdint>
 
-#include "burin/core/scene.hpp"
+#include "burin/core/shape_view.hpp"
 #include "segment_grid.hpp"
 
 namespace burin::engine {
@@ -23,11 +23,11 @@ class MaskTest {
   static constexpr double kTouchSlack = 1e-9;
 
   void set_geometry(double x0, double y0, double cell, int cols, int rows);
-  static std::size_t edge_count(const HatchingShape& shape);
+  static std::size_t edge_count(const ShapeView& shape);
   // Segment-grid entries (for crossings); the row bands are sized by carve itself.
-  std::size_t entries_bound(const HatchingShape& shape) const;
-  void carve(Carver& carver, const HatchingShape& shape, std::size_t entry_capacity);
-  void build(const HatchingShape& shape);
+  std::size_t entries_bound(const ShapeView& shape) const;
+  void carve(Carver& carver, const ShapeView& shape, std::size_t entry_capacity);
+  void build(const ShapeView& shape);
 
   bool has_mask() const { return edge_count_ > 0; }
   bool inside(Vec2 p) const { return locate(p, false); }
@@ -70,10 +70,10 @@ class MaskTest {
 
  private:
   template <class F>
-  static void for_each_edge(const HatchingShape& shape, F&& f);
+  static void for_each_edge(const ShapeView& shape, F&& f);
   int band_of(double y) const;
   bool locate(Vec2 p, bool open) const;
-  std::size_t band_entries(const HatchingShape& shape) const;
+  std::size_t band_entries(const ShapeView& shape) const;
   SegmentGrid grid_;
   Segment* edges_ = nullptr;
   std::uint32_t* band_start_ = nullptr;  // rows + 1 offsets into band_items_

@@ -1,0 +1,204 @@
+// The job reader, shared by the host and the firmware: bounds-checked, allocation-free, and it
+// never trusts a count before checking it against the bytes that are really there.
+#include <cstring>
+
+#include "burin/core/job.hpp"
+
+namespace burin {
+
+namespace {
+constexpr const char* kDescriptions[] = {
+    "ok",
+    "job truncated: shorter than its header or the length it declares",
+    "not a burin job (magic \"BJOB\" missing)",
+    "unknown job format version",
+    "job length inconsistent (not a multiple of 8, or records do not fill it)",
+    "job CRC-32 mismatch (damaged in transit)",
+    "inconsistent shape record (counts, sizes or name)",
+    "job buffer not 8-byte aligned",
+    "job or its arena larger than the receiver has room for",
+    "seeding method out of range",
+    "a value not finite, a grid over 4e6 cells, or a curve point far outside the bbox",
+};
+
+std::uint32_t u32_at(const std::uint8_t* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+std::uint16_t u16_at(const std::uint8_t* p) {
+  std::uint16_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+std::int32_t i32_at(const std::uint8_t* p) {
+  std::int32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+double f64_at(const std::uint8_t* p) {
+  double v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+constexpr std::uint64_t pad8(std::uint64_t n) {
+  return (n + 7) / 8 * 8;
+}
+
+// Bytes of curve data for `curves` ends and `points` points (both padded to 8).
+std::uint64_t curve_bytes(std::uint64_t curves, std::uint64_t points) {
+  return pad8(4 * curves) + 16 * points;
+}
+
+// Checks that curves' ends are non-decreasing and end at `points`; ends are 8-aligned.
+bool ends_ok(const std::uint8_t* p, std::uint32_t curves, std::uint32_t points) {
+  std::uint32_t prev = 0;
+  for (std::uint32_t i = 0; i < curves; ++i) {
+    const std::uint32_t e = u32_at(p + 4 * std::size_t(i));
+    if (e < prev || e > points) return false;
+    prev = e;
+  }
+  return prev == points;  // no curves: points must be 0 too
+}
+
+bool finite(double v) {
+  return v - v == 0;  // false for inf and NaN; no <cmath> classification needed
+}
+
+bool all_finite(const std::uint8_t* p, std::uint64_t doubles) {
+  for (std::uint64_t i = 0; i < doubles; ++i)
+    if (!finite(f64_at(p + 8 * i))) return false;
+  return true;
+}
+
+// Every point finite and within the bbox grown by kJobCurveReach of its size on each side.
+bool points_near(const std::uint8_t* p, std::uint32_t n, const BBox& box) {
+  const double gx = kJobCurveReach * box.width(), gy = kJobCurveReach * box.height();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double x = f64_at(p + 16 * std::size_t(i)), y = f64_at(p + 16 * std::size_t(i) + 8);
+    if (!(x >= box.x0 - gx && x <= box.x1 + gx && y >= box.y0 - gy && y <= box.y1 + gy))
+      return false;
+  }
+  return true;
+}
+
+enum class Parse { ok, bad_record, bad_value };
+
+// Parses the record at `offset` into `size`; fills `shape` if given.
+Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, ShapeView* shape,
+                   std::size_t& record_size) {
+  if (end - offset < kJobRecordHeaderBytes) return Parse::bad_record;
+  const std::uint8_t* r = b + offset;
+  const std::uint32_t size = u32_at(r), name_bytes = u32_at(r + 4);
+  const std::int32_t pen = i32_at(r + 8), cols = i32_at(r + 12), rows = i32_at(r + 16);
+  const std::uint32_t mc = u32_at(r + 20), mp = u32_at(r + 24);
+  const std::uint32_t bc = u32_at(r + 28), bp = u32_at(r + 32);
+  if (size % 8 != 0 || size > end - offset || name_bytes == 0 || name_bytes % 8 != 0)
+    return Parse::bad_record;
+  if (cols <= 0 || rows <= 0 || u32_at(r + 36) != 0) return Parse::bad_record;
+  const std::uint64_t cells = std::uint64_t(cols) * std::uint64_t(rows);
+  if (cells > kJobMaxCells) return Parse::bad_value;
+  const std::uint64_t need = kJobRecordHeaderBytes + std::uint64_t(name_bytes) + 40 * cells +
+                             curve_bytes(mc, mp) + curve_bytes(bc, bp);
+  if (need != size) return Parse::bad_record;
+  const std::uint8_t* name = r + kJobRecordHeaderBytes;
+  if (std::memchr(name, 0, name_bytes) == nullptr) return Parse::bad_record;
+  const std::uint8_t* grids = name + name_bytes;
+  const std::uint8_t* mask_ends = grids + 40 * cells;
+  const std::uint8_t* mask_points = mask_ends + pad8(4 * std::uint64_t(mc));
+  const std::uint8_t* barrier_ends = mask_points + 16 * std::uint64_t(mp);
+  const std::uint8_t* barrier_points = barrier_ends + pad8(4 * std::uint64_t(bc));
+  if (!ends_ok(mask_ends, mc, mp) || !ends_ok(barrier_ends, bc, bp)) return Parse::bad_record;
+  const BBox box{f64_at(r + 40), f64_at(r + 48), f64_at(r + 56), f64_at(r + 64)};
+  if (!all_finite(r + 40, 5) || !(box.x0 < box.x1) || !(box.y0 < box.y1) || !finite(box.width()) ||
+      !finite(box.height()) || !(f64_at(r + 72) >= 0) || !all_finite(grids, 5 * cells) ||
+      !points_near(mask_points, mp, box) || !points_near(barrier_points, bp, box))
+    return Parse::bad_value;
+  record_size = size;
+  if (shape != nullptr) {
+    // Every offset is a multiple of 8 from an 8-aligned base (check_job), so the arrays can be
+    // read in place.
+    const auto* doubles = reinterpret_cast<const double*>(grids);
+    shape->name = reinterpret_cast<const char*>(name);
+    shape->pen = pen;
+    shape->bbox = box;
+    shape->step = f64_at(r + 72);
+    shape->cols = cols;
+    shape->rows = rows;
+    shape->width = {cols, rows, {doubles, std::size_t(cells)}};
+    shape->spacing = {cols, rows, {doubles + cells, std::size_t(cells)}};
+    shape->direction = {
+        cols, rows, {reinterpret_cast<const Tensor*>(doubles + 2 * cells), std::size_t(cells)}};
+    shape->mask = {reinterpret_cast<const Vec2*>(mask_points),
+                   reinterpret_cast<const std::uint32_t*>(mask_ends), mc};
+    shape->barriers = {reinterpret_cast<const Vec2*>(barrier_points),
+                       reinterpret_cast<const std::uint32_t*>(barrier_ends), bc};
+  }
+  return Parse::ok;
+}
+}  // namespace
+
+static_assert(sizeof(Tensor) == 24 && sizeof(Vec2) == 16, "job arrays are read in place");
+
+const char* describe(JobStatus status) {
+  const auto i = static_cast<std::size_t>(status);
+  return i < sizeof kDescriptions / sizeof kDescriptions[0] ? kDescriptions[i]
+                                                            : "unknown job status";
+}
+
+std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* bytes, std::size_t n) {
+  // Bitwise: no 1 KiB table in the firmware's RAM, and jobs are checked once.
+  crc = ~crc;
+  for (std::size_t i = 0; i < n; ++i) {
+    crc ^= bytes[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+JobStatus read_job_header(const std::uint8_t* b, std::size_t n, JobHeader& h) {
+  if (n < kJobHeaderBytes) return JobStatus::truncated;
+  if (u32_at(b) != kJobMagic) return JobStatus::bad_magic;
+  h.version = u16_at(b + 4);
+  if (h.version != kJobVersion || u16_at(b + 6) != kJobHeaderBytes) return JobStatus::bad_version;
+  h.total_bytes = u32_at(b + 8);
+  h.shape_count = u32_at(b + 12);
+  h.arena_bytes = u32_at(b + 16);
+  if (h.total_bytes < kJobHeaderBytes || h.total_bytes % 8 != 0) return JobStatus::bad_length;
+  if (b[20] > static_cast<std::uint8_t>(Seeding::neighbour)) return JobStatus::bad_seeding;
+  h.seeding = static_cast<Seeding>(b[20]);
+  for (int i = 21; i < 28; ++i)
+    if (b[i] != 0) return JobStatus::bad_version;  // reserved bytes a later version may use
+  return JobStatus::ok;
+}
+
+JobStatus check_job(const std::uint8_t* b, std::size_t n, JobHeader& h) {
+  if (reinterpret_cast<std::uintptr_t>(b) % 8 != 0) return JobStatus::misaligned;
+  const JobStatus st = read_job_header(b, n, h);
+  if (st != JobStatus::ok) return st;
+  if (n < h.total_bytes) return JobStatus::truncated;
+  std::uint32_t crc = crc32_update(0, b, 28);
+  crc = crc32_update(crc, b + kJobHeaderBytes, h.total_bytes - kJobHeaderBytes);
+  if (crc != u32_at(b + 28)) return JobStatus::bad_crc;
+  std::size_t offset = kJobHeaderBytes;
+  for (std::uint32_t i = 0; i < h.shape_count; ++i) {
+    std::size_t size = 0;
+    const Parse p = parse_record(b, offset, h.total_bytes, nullptr, size);
+    if (p != Parse::ok) return p == Parse::bad_value ? JobStatus::bad_value : JobStatus::bad_record;
+    offset += size;
+  }
+  return offset == h.total_bytes ? JobStatus::ok : JobStatus::bad_length;
+}
+
+JobShapes::JobShapes(const std::uint8_t* bytes, const JobHeader& header)
+    : bytes_(bytes), offset_(kJobHeaderBytes), end_(header.total_bytes) {}
+
+bool JobShapes::next(ShapeView& shape) {
+  if (offset_ >= end_) return false;
+  std::size_t size = 0;
+  if (parse_record(bytes_, offset_, end_, &shape, size) != Parse::ok) return false;
+  offset_ += size;
+  return true;
+}
+
+}  // namespace burin
