@@ -66,6 +66,9 @@ class HpglSession : detail::SessionBase {
     if (w != PortStatus::ok) return port_failed(w);
     std::string line;
     const PortStatus r = reader_.next_line(timeout, &line);
+    // Behind an XOFF (or CTS low) the query itself is still in our output queue: silence then
+    // means the plotter stopped consuming, which is the stall bound's case, not a dead link.
+    if (r == PortStatus::timeout && opt_.flow != HpglFlow::esc_b_polling) return held_off(timeout);
     if (r == PortStatus::timeout)
       return stop(StreamStatus::no_response, std::string("no answer to ESC") + (instruction + 1) +
                                                  " within " + std::to_string(timeout) +
