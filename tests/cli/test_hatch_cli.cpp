@@ -19,21 +19,12 @@ using test::run_burin;
 
 const std::string kData = BURIN_SOURCE_DIR "/tests/data";
 
-class HatchCli : public ::testing::Test {
+class HatchCli : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("burin-hatch-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  HatchCli() : TempDirTest("burin-hatch-cli-") {}
   std::size_t files_in_dir() const {
     return std::size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
-  fs::path dir_;
 };
 
 TEST_F(HatchCli, HelpHasExamples) {

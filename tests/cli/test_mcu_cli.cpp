@@ -16,18 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_burin;
 
-class McuCli : public ::testing::Test {
+class McuCli : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("burin-mcu-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  McuCli() : TempDirTest("burin-mcu-cli-") {}
 };
 
 const std::string kScene = BURIN_SOURCE_DIR "/configs/scenes/fig02-mask.json";

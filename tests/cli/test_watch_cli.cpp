@@ -20,21 +20,12 @@ using test::run_burin;
 
 constexpr int kUpdateWaitMs = 60'000;  // a loaded CI machine; an update takes well under 1 s
 
-class WatchCli : public ::testing::Test {
+class WatchCli : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("burin-watch-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  WatchCli() : TempDirTest("burin-watch-cli-") {}
   static void save(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;  // closed here: IN_CLOSE_WRITE
   }
-  fs::path dir_;
 };
 
 const std::regex kDone(
@@ -47,7 +38,7 @@ TEST_F(WatchCli, HelpHasExamples) {
 }
 
 TEST_F(WatchCli, HalfWrittenSaveKeepsTheLastGoodPreviewUntilTheNextSave) {
-  const std::string scene = at("scene.json"), png = at("preview.png"), err = at("err.txt");
+  const std::string scene = out("scene.json"), png = out("preview.png"), err = out("err.txt");
   const std::string good = read_file(BURIN_SOURCE_DIR "/configs/scenes/default.json");
   save(scene, good);
   Child child;
@@ -72,8 +63,8 @@ TEST_F(WatchCli, HalfWrittenSaveKeepsTheLastGoodPreviewUntilTheNextSave) {
   EXPECT_EQ(files, 3u);  // scene.json, preview.png, err.txt
 
   // The next save, atomically as many editors do (a new file renamed over the old one).
-  save(at("scene.json.new"), read_file(BURIN_SOURCE_DIR "/tests/data/scenes/square.json"));
-  fs::rename(at("scene.json.new"), scene);
+  save(out("scene.json.new"), read_file(BURIN_SOURCE_DIR "/tests/data/scenes/square.json"));
+  fs::rename(out("scene.json.new"), scene);
   line = child.first_line(kUpdateWaitMs);
   ASSERT_TRUE(std::regex_match(line, m, kDone)) << line << read_file(err);
   EXPECT_EQ(m[1], "3");
@@ -82,7 +73,7 @@ TEST_F(WatchCli, HalfWrittenSaveKeepsTheLastGoodPreviewUntilTheNextSave) {
 }
 
 TEST_F(WatchCli, SvgDrawingToSvgPreviewAndIdleExit) {
-  const std::string svg = at("preview.svg");
+  const std::string svg = out("preview.svg");
   Child child;
   test::spawn(child, {"watch", BURIN_SOURCE_DIR "/tests/data/inkscape/torso.svg", "-o", svg,
                       "--idle-exit", "0.2", "-q"});
@@ -96,10 +87,10 @@ TEST_F(WatchCli, SvgDrawingToSvgPreviewAndIdleExit) {
 
 TEST_F(WatchCli, BadArgumentsFailBeforeWatching) {
   const std::string scene = BURIN_SOURCE_DIR "/tests/data/scenes/square.json";
-  test::CliRun r = run_burin("watch " + scene + " -o " + at("p.gif"));
+  test::CliRun r = run_burin("watch " + scene + " -o " + out("p.gif"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("preview must end in .png or .svg"), std::string::npos) << r.err;
-  r = run_burin("watch " + at("missing/scene.json") + " -o " + at("p.png"));
+  r = run_burin("watch " + out("missing/scene.json") + " -o " + out("p.png"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
 }
