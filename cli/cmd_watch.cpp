@@ -20,6 +20,7 @@
 #include "burin/base/error.hpp"
 #include "burin/core/hatch.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/gcode/placement.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/sim/raster.hpp"
 #include "commands.hpp"
@@ -109,10 +110,15 @@ Update render_preview(const WatchArgs& a, const MachineProfile& machine) {
   PlanOptions plan_options;
   plan_options.order = false;
   plan_options.improve = false;
-  const Plan plan = plan_marks(marks, machine, plan_options);
+  // The one placement every output uses (issue 11): the drawing as it will be plotted.
+  LayoutOptions layout;
+  layout.paper = a.paper;
+  const Placement placement =
+      place_drawing(machine, layout, {scene.canvas_width, scene.canvas_height}, ink_box(marks));
+  const Plan plan = plan_marks(marks, machine, plan_options, placement);
   sim::RasterOptions picture{a.px_per_mm, false};
   picture.fast_png_level = 1;  // the preview is redrawn on every save: speed over file size
-  const sim::Raster raster = sim::render_plan(plan, machine, a.paper, picture);
+  const sim::Raster raster = sim::render_plan(plan, machine, plan.placement.paper.name, picture);
   raster.save(a.output);
   return {marks.size(), plan.paths.size()};
 }
