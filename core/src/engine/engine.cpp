@@ -66,6 +66,7 @@ bool make_plan(const ShapeView& s, const EngineOptions& options, Plan& plan) {
   plan.point_capacity = to_count(1.5 * strips + 1024);
   if (options.max_points > 0)
     plan.point_capacity = std::min(plan.point_capacity, options.max_points);
+  plan.point_capacity = std::min(plan.point_capacity, Occupancy::kMaxPoints);
   plan.line_capacity = std::min(plan.point_capacity, to_count(8 * (W + H) / plan.step + 64));
   if (options.seeding == Seeding::neighbour) plan.neighbour_capacity = 2 * plan.point_capacity;
   if (options.seeding == Seeding::line)

@@ -10,7 +10,7 @@ namespace burin::engine {
 namespace {
 // Long runs mean fewer list steps; a cap keeps the whole-run test for our own streamline
 // (positions within self_gap) effective where a streamline lingers in one cell.
-constexpr std::int32_t kMaxRunPoints = 32;
+constexpr std::uint32_t kMaxRunPoints = 32;
 }  // namespace
 
 double Occupancy::cell_size(double width, double height, double min_spacing) {
@@ -34,14 +34,14 @@ void Occupancy::set_geometry(double x0, double y0, double width, double height,
 void Occupancy::carve(Carver& carver, std::size_t point_capacity) {
   head_ = carver.take<std::int32_t>(std::size_t(cols_) * std::size_t(rows_));
   points_ = carver.take<Vec2>(point_capacity);
-  index_ = carver.take<std::int32_t>(point_capacity);
   runs_ = carver.take<OccupancyRun>(point_capacity);
-  capacity_ = point_capacity;
+  capacity_ = std::min(point_capacity, kMaxPoints);
 }
 
 void Occupancy::clear() {
   for (std::size_t i = 0, n = std::size_t(cols_) * std::size_t(rows_); i < n; ++i) head_[i] = -1;
-  used_ = runs_used_ = 0;
+  used_ = runs_used_ = peak_runs_ = 0;
+  has_line_ = false;
 }
 
 int Occupancy::column_of(double x) const {
@@ -56,40 +56,65 @@ std::size_t Occupancy::cell_of(double x, double y) const {
 
 bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
   if (used_ >= capacity_) return false;
-  const std::size_t cell = cell_of(p.x, p.y);
-  const auto slot = static_cast<std::int32_t>(used_);
-  const std::int32_t h = head_[cell];
-  // The newest point of the pool continues the cell's newest run: extend it.
-  if (h >= 0 && runs_[h].line == line && runs_[h].first + runs_[h].count == slot &&
-      runs_[h].count < kMaxRunPoints) {
-    OccupancyRun& r = runs_[h];
-    r.index_lo = std::min(r.index_lo, index);
-    r.index_hi = std::max(r.index_hi, index);
-    ++r.count;
+  const bool new_line = !has_line_ || line != line_;
+  if (new_line ? index != 0 : index != (index > 0 ? forward_ + 1 : -(backward_ + 1)))
+    return false;
+  if (new_line) {
+    has_line_ = true;
+    line_ = line;
+    line_first_ = used_;
+    forward_ = backward_ = 0;
+  } else if (index > 0) {
+    if (backward_ > 0) return false;  // forward points all come before the backward ones
+    ++forward_;
   } else {
-    // Never fuller than the point pool, whose check came first.
-    const auto run = static_cast<std::int32_t>(runs_used_++);
-    runs_[run] = {slot, 1, h, line, index, index};
-    head_[cell] = run;
+    ++backward_;
   }
-  points_[used_] = p;
-  index_[used_] = index;
-  ++used_;
+  const std::size_t cell = cell_of(p.x, p.y);
+  const auto slot = static_cast<std::uint32_t>(used_);
+  const std::int32_t h = head_[cell];
+  // The newest point of the pool continues the cell's newest run if that run is this line's,
+  // ends at the slot before, has room, and the step is not the turn from forward to backward.
+  const bool turn = index == -1 && forward_ > 0;
+  if (!new_line && !turn && h >= 0) {
+    OccupancyRun& r = runs_[h];
+    const std::uint32_t first = r.first_count >> 5, count = (r.first_count & 31) + 1;
+    if (first >= line_first_ && first + count == slot && count < kMaxRunPoints) {
+      ++r.first_count;
+      points_[used_++] = p;
+      return true;
+    }
+  }
+  // Never fuller than the point pool, whose check came first.
+  const auto run = static_cast<std::int32_t>(runs_used_++);
+  peak_runs_ = std::max(peak_runs_, runs_used_);
+  runs_[run] = {slot << 5, h};
+  head_[cell] = run;
+  points_[used_++] = p;
   return true;
 }
 
 void Occupancy::roll_back_to(std::size_t size) {
   // The newest point is the last of its cell's head run, and a run emptied this way is the
-  // newest run: both pools shrink like stacks. Position ranges stay as they were, which only
-  // makes them looser.
+  // newest run: both pools shrink like stacks.
   while (used_ > size) {
     --used_;
     const std::size_t cell = cell_of(points_[used_].x, points_[used_].y);
     OccupancyRun& r = runs_[head_[cell]];
-    if (--r.count == 0) {
+    if ((r.first_count & 31) == 0) {
       head_[cell] = r.next;
       --runs_used_;
+    } else {
+      --r.first_count;
     }
+  }
+  // What is left of the newest line (if anything): seed, then forward, then backward points.
+  if (has_line_ && used_ <= line_first_) {
+    has_line_ = false;
+  } else if (has_line_) {
+    const auto keep = static_cast<std::int32_t>(used_ - line_first_) - 1;
+    forward_ = std::min(forward_, keep);
+    backward_ = keep - forward_;
   }
 }
 
@@ -104,18 +129,28 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
   std::int32_t best = -1;
   const bool check_barriers = barriers != nullptr && !barriers->empty();
   // Scans one cell; true when a point within dmin ends the search.
+  // Runs of the line in progress start at line_first_ or later (older lines lie below it).
+  const std::size_t self_from =
+      has_line_ && self_line >= 0 && self_line == line_ ? line_first_ : SIZE_MAX;
+  // Scans one cell; true when a point within dmin ends the search.
   auto scan = [&](int c, int r) {
     for (std::int32_t k = head_[std::size_t(r) * std::size_t(cols_) + std::size_t(c)]; k >= 0;
          k = runs_[k].next) {
       const OccupancyRun& run = runs_[k];
-      const bool self = run.line == self_line;
-      if (self && run.index_hi - self_index < self_gap && self_index - run.index_lo < self_gap)
-        continue;  // all of it too close along our own streamline
+      const auto first = static_cast<std::int32_t>(run.first_count >> 5);
+      const std::int32_t end = first + static_cast<std::int32_t>(run.first_count & 31) + 1;
+      const bool self = std::size_t(first) >= self_from;
+      if (self) {
+        const std::int32_t a = index_of(std::size_t(first)), b = index_of(std::size_t(end - 1));
+        const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
+        if (hi - self_index < self_gap && self_index - lo < self_gap)
+          continue;  // all of it too close along our own streamline
+      }
       if (!self && !check_barriers) {
         // Every point counts: a branch-free minimum (conditional moves, no mispredictions).
         double m = best2;
         std::int32_t mi = -1;
-        for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
+        for (std::int32_t i = first; i < end; ++i) {
           const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
           const double d2 = dx * dx + dy * dy;
           const bool nearer = d2 < m;
@@ -131,11 +166,11 @@ double Occupancy::distance(Vec2 p, double dmin, double dmax, std::int32_t self_l
         best = mi;
         continue;
       }
-      for (std::int32_t i = run.first, end = run.first + run.count; i < end; ++i) {
+      for (std::int32_t i = first; i < end; ++i) {
         const double dx = points_[i].x - p.x, dy = points_[i].y - p.y;
         const double d2 = dx * dx + dy * dy;
         if (d2 >= best2) continue;
-        if (self && std::abs(index_[i] - self_index) < self_gap) continue;
+        if (self && std::abs(index_of(std::size_t(i)) - self_index) < self_gap) continue;
         if (check_barriers && barriers->blocked(p, points_[i])) continue;
         if (d2 <= dmin2) {
           if (witness != nullptr) *witness = points_[i];

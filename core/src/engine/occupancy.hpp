@@ -19,13 +19,14 @@ namespace burin::engine {
 
 constexpr double kEpsilon = 0.001;  // paper 6.2.2
 
+// 8 bytes a run. Positions along the streamline are not stored: only the streamline in
+// progress ever asks for them (the self-gap rule), and its points sit at the top of the pool in
+// the tracer's order (seed 0, forward 1, 2, ..., then backward -1, -2, ...), so a slot's
+// position follows from its offset in that line. A run never mixes forward and backward points,
+// so its positions are monotone and its first and last slots give their range.
 struct OccupancyRun {
-  std::int32_t first;     // pool slot of the first point; the run is [first, first + count)
-  std::int32_t count;     // points
-  std::int32_t next;      // next run in the same cell, -1 ends the list
-  std::int32_t line;      // streamline id
-  std::int32_t index_lo;  // smallest and largest position along the streamline
-  std::int32_t index_hi;  // (seed 0, forward +, backward -) of any point ever in the run
+  std::uint32_t first_count;  // first pool slot << 5 | (points - 1): [first, first + points)
+  std::int32_t next;          // next run in the same cell, -1 ends the list
 };
 
 class Occupancy {
@@ -36,6 +37,8 @@ class Occupancy {
   void set_geometry(double x0, double y0, double width, double height, double min_spacing);
   // Every point may start its own run, so runs get the same capacity as points.
   void carve(Carver& carver, std::size_t point_capacity);
+  // Slots are 27-bit in a run; make_plan never asks for more (too_many_points instead).
+  static constexpr std::size_t kMaxPoints = (std::size_t(1) << 27) - 1;
   void clear();
 
   int cols() const { return cols_; }
@@ -43,8 +46,12 @@ class Occupancy {
   double cell() const { return w_; }
   std::size_t size() const { return used_; }
   std::size_t capacity() const { return capacity_; }
+  std::size_t runs() const { return runs_used_; }
+  std::size_t peak_runs() const { return peak_runs_; }  // high-water since clear()
 
-  bool insert(Vec2 p, std::int32_t line, std::int32_t index);  // false: pool full
+  // `index` must follow the tracer's order within a line (seed 0, then 1, 2, ..., then -1, -2,
+  // ...) and line ids must never repeat. false: pool full (or that order broken).
+  bool insert(Vec2 p, std::int32_t line, std::int32_t index);
   void roll_back_to(std::size_t size);  // removes the newest points down to `size`
 
   // DISTTONEARESTSTREAMLINE: the distance from p to the nearest stored point, clamped to
@@ -63,13 +70,22 @@ class Occupancy {
   int column_of(double x) const;
   int row_of(double y) const;
   std::size_t cell_of(double x, double y) const;
+  // Position along the current line of its pool slot i (i >= line_first_).
+  std::int32_t index_of(std::size_t i) const {
+    const auto o = static_cast<std::int32_t>(i - line_first_);
+    return o <= forward_ ? o : forward_ - o;
+  }
   double x0_ = 0, y0_ = 0, w_ = 1, inv_w_ = 1;
   int cols_ = 0, rows_ = 0, max_ring_ = 0;
   std::int32_t* head_ = nullptr;  // per cell: newest run, -1 when empty
   Vec2* points_ = nullptr;
-  std::int32_t* index_ = nullptr;  // per point: position along its streamline
   OccupancyRun* runs_ = nullptr;
-  std::size_t used_ = 0, runs_used_ = 0, capacity_ = 0;
+  std::size_t used_ = 0, runs_used_ = 0, capacity_ = 0, peak_runs_ = 0;
+  // The newest line: its id, its first slot, and its forward and backward point counts.
+  std::int32_t line_ = -1;
+  bool has_line_ = false;
+  std::size_t line_first_ = 0;
+  std::int32_t forward_ = 0, backward_ = 0;
 };
 
 }  // namespace burin::engine
