@@ -57,8 +57,7 @@ std::size_t Occupancy::cell_of(double x, double y) const {
 bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
   if (used_ >= capacity_) return false;
   const bool new_line = !has_line_ || line != line_;
-  if (new_line ? index != 0 : index != (index > 0 ? forward_ + 1 : -(backward_ + 1)))
-    return false;
+  if (new_line ? index != 0 : index != (index > 0 ? forward_ + 1 : -(backward_ + 1))) return false;
   if (new_line) {
     has_line_ = true;
     line_ = line;
