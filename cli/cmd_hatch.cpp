@@ -74,6 +74,14 @@ void run_hatch(const HatchArgs& args) {
         "peak memory: %.1f MiB resident (whole process, marks and output included)\n",
         total.marks, total.points, total.arena_bytes, total.milliseconds,
         double(usage.ru_maxrss) / 1024.0);
+    // What the fixed-capacity structures reached (largest shape per figure) against their
+    // capacities: the figures the engine's sizing is argued from (docs/firmware.md).
+    std::printf(
+        "high-water: points %zu / %zu, runs %zu, streamline %zu / %zu points per direction, "
+        "neighbour queue %zu / %zu (%zu dropped)\n",
+        total.peak_points, total.point_capacity, total.peak_runs, total.peak_line,
+        total.line_capacity, total.peak_neighbours, total.neighbour_capacity,
+        total.neighbours_dropped);
   }
 }
 

@@ -71,6 +71,15 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
     total.marks += run.marks;
     total.points += run.points;
     total.arena_bytes = std::max(total.arena_bytes, bytes);
+    for (auto [sum, part] : {std::pair{&total.point_capacity, run.point_capacity},
+                             {&total.peak_points, run.peak_points},
+                             {&total.peak_runs, run.peak_runs},
+                             {&total.line_capacity, run.line_capacity},
+                             {&total.peak_line, run.peak_line},
+                             {&total.neighbour_capacity, run.neighbour_capacity},
+                             {&total.peak_neighbours, run.peak_neighbours}})
+      *sum = std::max(*sum, part);
+    total.neighbours_dropped += run.neighbours_dropped;
     if (progress) progress(i + 1, marks.size());
   }
   total.milliseconds =

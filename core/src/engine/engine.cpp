@@ -68,7 +68,11 @@ bool make_plan(const ShapeView& s, const EngineOptions& options, Plan& plan) {
     plan.point_capacity = std::min(plan.point_capacity, options.max_points);
   plan.point_capacity = std::min(plan.point_capacity, Occupancy::kMaxPoints);
   plan.line_capacity = std::min(plan.point_capacity, to_count(8 * (W + H) / plan.step + 64));
-  if (options.seeding == Seeding::neighbour) plan.neighbour_capacity = 2 * plan.point_capacity;
+  // Every stored point may queue two candidates, but the queue is a ring: candidates leave it
+  // as fast as streamlines grow. Its measured high-water is at most 0.24 of the point
+  // capacity over the example scenes (fig12-radial-direction; docs/firmware.md), so half the
+  // point capacity keeps twice that in reserve; beyond it candidates are dropped (counted).
+  if (options.seeding == Seeding::neighbour) plan.neighbour_capacity = plan.point_capacity / 2 + 16;
   if (options.seeding == Seeding::line)
     plan.line_seed_capacity = 2 * to_count(std::hypot(W, H) / plan.min_spacing) + 3;
 
@@ -97,14 +101,15 @@ void Engine::carve(Carver& carver) {
   dead_ = barriers ? carver.take<std::uint8_t>(plan_.cells) : nullptr;
   secondary_per_cell_ = barriers ? carver.take<std::uint8_t>(plan_.cells) : nullptr;
   barrier_segments_ = carver.take<Segment>(plan_.barrier_segments);
-  barrier_grid_.carve(carver, plan_.barrier_segments, plan_.barrier_entries);
+  // Without barriers the collider grid is never asked (barriers() is null): no bins at all.
+  if (barriers) barrier_grid_.carve(carver, plan_.barrier_segments, plan_.barrier_entries);
   mask_.carve(carver, shape_, mask_.entries_bound(shape_));
   occupancy_.carve(carver, plan_.point_capacity);
   const std::size_t buffer = 2 * plan_.line_capacity + 1;
   points_ = carver.take<MarkPoint>(buffer);
   spacing_ = carver.take<double>(buffer);
   dirs_ = carver.take<Vec2>(buffer);
-  neighbours_ = carver.take<Candidate>(plan_.neighbour_capacity);
+  neighbours_.reset(carver.take<Candidate>(plan_.neighbour_capacity), plan_.neighbour_capacity);
   line_seeds_ = carver.take<Vec2>(plan_.line_seed_capacity);
   secondary_ = carver.take<SecondarySeed>(plan_.secondary_capacity);
 }
@@ -112,7 +117,7 @@ void Engine::carve(Carver& carver) {
 void Engine::build() {
   std::size_t n = 0;
   for_each_barrier_segment(shape_, [&](Vec2 a, Vec2 b) { barrier_segments_[n++] = {a, b}; });
-  barrier_grid_.build(barrier_segments_, n);
+  if (barriers() != nullptr) barrier_grid_.build(barrier_segments_, n);
   if (dead_ != nullptr) {
     for (std::size_t i = 0; i < plan_.cells; ++i) dead_[i] = secondary_per_cell_[i] = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -133,6 +138,18 @@ void Engine::build() {
                             : plan_.step;
   grid_seeds_.init(shape_.bbox, finest);
   if (options_.seeding == Seeding::line) build_line_seeds();
+}
+
+EngineRun Engine::stats() const {
+  EngineRun r = stats_;
+  r.point_capacity = occupancy_.capacity();
+  r.peak_points = occupancy_.peak_points();
+  r.peak_runs = occupancy_.peak_runs();
+  r.line_capacity = plan_.line_capacity;
+  r.peak_line = occupancy_.peak_line();
+  r.neighbour_capacity = neighbours_.capacity();
+  r.peak_neighbours = neighbours_.high_water();
+  return r;
 }
 
 std::size_t Engine::field_cell(Vec2 p) const {

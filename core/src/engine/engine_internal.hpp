@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "arena.hpp"
+#include "burin/base/fixed_ring.hpp"
 #include "burin/core/engine.hpp"
 #include "field_sampler.hpp"
 #include "mask_test.hpp"
@@ -18,13 +19,13 @@ struct Plan {
   double step = 0;                          // mm
   double min_spacing = 0, max_spacing = 0;  // mm
   bool constant_spacing = false;
-  std::size_t cells = 0;             // field cells
-  std::size_t barrier_segments = 0;  // non-degenerate barrier segments
-  std::size_t barrier_entries = 0;   // collider bin entries, upper bound
-  std::size_t mask_entries = 0;      // mask bin entries, upper bound
-  std::size_t point_capacity = 0;    // occupancy points (all streamlines)
-  std::size_t line_capacity = 0;     // points per streamline direction
-  std::size_t neighbour_capacity = 0;
+  std::size_t cells = 0;               // field cells
+  std::size_t barrier_segments = 0;    // non-degenerate barrier segments
+  std::size_t barrier_entries = 0;     // collider bin entries, upper bound
+  std::size_t mask_entries = 0;        // mask bin entries, upper bound
+  std::size_t point_capacity = 0;      // occupancy points (all streamlines)
+  std::size_t line_capacity = 0;       // points per streamline direction
+  std::size_t neighbour_capacity = 0;  // neighbour candidates queued at once (a ring)
   std::size_t line_seed_capacity = 0;
   std::size_t secondary_capacity = 0;
 };
@@ -69,13 +70,14 @@ class Engine {
   void carve(Carver& carver);
   void build();
   EngineStatus run(const MarkSink& sink);
-  EngineRun stats() const { return stats_; }
+  // The run's counters with the high-water marks of its fixed-capacity structures.
+  EngineRun stats() const;
 
  private:
   // seeding.cpp
   bool next_seed(Vec2& p, const Known*& data);
   void build_line_seeds();
-  EngineStatus push_neighbour_candidates(std::size_t lo, std::size_t hi);
+  void push_neighbour_candidates(std::size_t lo, std::size_t hi);
   // trace.cpp
   EngineStatus try_seed(Vec2 p, const Known* data);
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
@@ -112,8 +114,7 @@ class Engine {
   double* spacing_ = nullptr;
   Vec2* dirs_ = nullptr;
 
-  Candidate* neighbours_ = nullptr;
-  std::size_t neighbour_head_ = 0, neighbour_tail_ = 0;
+  FixedRing<Candidate> neighbours_;
   Vec2* line_seeds_ = nullptr;
   std::size_t line_seed_head_ = 0, line_seed_count_ = 0;
   SecondarySeed* secondary_ = nullptr;

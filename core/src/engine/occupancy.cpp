@@ -40,7 +40,8 @@ void Occupancy::carve(Carver& carver, std::size_t point_capacity) {
 
 void Occupancy::clear() {
   for (std::size_t i = 0, n = std::size_t(cols_) * std::size_t(rows_); i < n; ++i) head_[i] = -1;
-  used_ = runs_used_ = peak_runs_ = 0;
+  used_ = runs_used_ = peak_points_ = peak_runs_ = 0;
+  peak_line_ = 0;
   has_line_ = false;
 }
 
@@ -65,9 +66,9 @@ bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
     forward_ = backward_ = 0;
   } else if (index > 0) {
     if (backward_ > 0) return false;  // forward points all come before the backward ones
-    ++forward_;
+    peak_line_ = std::max(peak_line_, ++forward_);
   } else {
-    ++backward_;
+    peak_line_ = std::max(peak_line_, ++backward_);
   }
   const std::size_t cell = cell_of(p.x, p.y);
   const auto slot = static_cast<std::uint32_t>(used_);
@@ -81,6 +82,7 @@ bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
     if (first >= line_first_ && first + count == slot && count < kMaxRunPoints) {
       ++r.first_count;
       points_[used_++] = p;
+      peak_points_ = std::max(peak_points_, used_);
       return true;
     }
   }
@@ -90,6 +92,7 @@ bool Occupancy::insert(Vec2 p, std::int32_t line, std::int32_t index) {
   runs_[run] = {slot << 5, h};
   head_[cell] = run;
   points_[used_++] = p;
+  peak_points_ = std::max(peak_points_, used_);
   return true;
 }
 

@@ -47,7 +47,10 @@ class Occupancy {
   std::size_t size() const { return used_; }
   std::size_t capacity() const { return capacity_; }
   std::size_t runs() const { return runs_used_; }
-  std::size_t peak_runs() const { return peak_runs_; }  // high-water since clear()
+  std::size_t peak_points() const { return peak_points_; }  // high-water since clear()
+  std::size_t peak_runs() const { return peak_runs_; }
+  // Most points one line got in one direction (the seed not counted), since clear().
+  std::size_t peak_line() const { return std::size_t(peak_line_); }
 
   // `index` must follow the tracer's order within a line (seed 0, then 1, 2, ..., then -1, -2,
   // ...) and line ids must never repeat. false: pool full (or that order broken).
@@ -80,12 +83,12 @@ class Occupancy {
   std::int32_t* head_ = nullptr;  // per cell: newest run, -1 when empty
   Vec2* points_ = nullptr;
   OccupancyRun* runs_ = nullptr;
-  std::size_t used_ = 0, runs_used_ = 0, capacity_ = 0, peak_runs_ = 0;
+  std::size_t used_ = 0, runs_used_ = 0, capacity_ = 0, peak_points_ = 0, peak_runs_ = 0;
   // The newest line: its id, its first slot, and its forward and backward point counts.
   std::int32_t line_ = -1;
   bool has_line_ = false;
   std::size_t line_first_ = 0;
-  std::int32_t forward_ = 0, backward_ = 0;
+  std::int32_t forward_ = 0, backward_ = 0, peak_line_ = 0;
 };
 
 }  // namespace burin::engine

@@ -92,8 +92,8 @@ void Engine::build_line_seeds() {
 bool Engine::next_seed(Vec2& p, const Known*& data) {
   data = nullptr;
   if (options_.seeding == Seeding::neighbour) {
-    if (neighbour_head_ < neighbour_tail_) {
-      const Candidate c = neighbours_[neighbour_head_++];
+    Candidate c;
+    if (neighbours_.pop_front(c) == FixedStatus::ok) {
       p = {c.x, c.y};
       return true;
     }
@@ -120,7 +120,7 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
   return false;
 }
 
-EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
+void Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
   const std::size_t seed = plan_.line_capacity;
   const SegmentGrid* walls = barriers();
   auto push = [&](std::size_t i) {
@@ -138,18 +138,18 @@ EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
       const Vec2 c = p + n * (side * d);
       if (!shape_.bbox.contains(c) || !mask_.strictly_inside(c)) continue;
       if (walls != nullptr && walls->blocked(p, c)) continue;
-      if (neighbour_tail_ >= plan_.neighbour_capacity) return false;
-      neighbours_[neighbour_tail_++] = {static_cast<float>(c.x), static_cast<float>(c.y)};
+      // A full ring drops the candidate (counted): the grid seeds that follow the neighbour
+      // queue visit every gap it would have filled, so the cost is seeding order, not cover.
+      const Candidate cand{static_cast<float>(c.x), static_cast<float>(c.y)};
+      if (neighbours_.push_back(cand) != FixedStatus::ok) ++stats_.neighbours_dropped;
     }
-    return true;
   };
   // Outward from the seed, alternating ends, so the middle of the parent is used first.
   const std::size_t reach = std::max(seed - lo, hi - seed);
   for (std::size_t k = 0; k <= reach; ++k) {
-    if (seed + k <= hi && !push(seed + k)) return EngineStatus::too_many_seeds;
-    if (k > 0 && seed - k >= lo && !push(seed - k)) return EngineStatus::too_many_seeds;
+    if (seed + k <= hi) push(seed + k);
+    if (k > 0 && seed - k >= lo) push(seed - k);
   }
-  return EngineStatus::ok;
 }
 
 }  // namespace burin::engine

@@ -113,7 +113,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   const std::size_t lo = seed - backward, hi = seed + forward;
   st = emit(lo, hi);
   if (st == EngineStatus::ok && options_.seeding == Seeding::neighbour)
-    st = push_neighbour_candidates(lo, hi);
+    push_neighbour_candidates(lo, hi);
   return st;
 }
 

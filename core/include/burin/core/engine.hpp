@@ -29,6 +29,14 @@ struct EngineRun {
   std::size_t seeds_tried = 0;            // seeds popped from all queues
   std::size_t secondary_streamlines = 0;  // accepted streamlines grown from secondary seeds
   std::size_t arena_used = 0;             // bytes of the arena actually carved
+  // High-water marks of the fixed-capacity structures against their capacities (make_plan),
+  // the figures their sizing is argued from (docs/firmware.md).
+  std::size_t point_capacity = 0, peak_points = 0;  // occupancy points stored
+  std::size_t peak_runs = 0;                        // occupancy runs (capacity: points)
+  std::size_t line_capacity = 0, peak_line = 0;     // points of one streamline, one direction
+  std::size_t neighbour_capacity = 0, peak_neighbours = 0;  // neighbour candidates queued
+  std::size_t neighbours_dropped = 0;  // candidates a full neighbour ring refused (none lost
+                                       // cover: grid seeding follows; see seeding.cpp)
 };
 
 // Exact number of arena bytes run_engine() carves for this shape and these options;

@@ -23,6 +23,10 @@ struct HatchStats {
   std::size_t points = 0;
   std::size_t arena_bytes = 0;  // largest arena used by one shape
   double milliseconds = 0;
+  // Per field the largest over the shapes: high-water marks and capacities (EngineRun).
+  std::size_t point_capacity = 0, peak_points = 0, peak_runs = 0;
+  std::size_t line_capacity = 0, peak_line = 0;
+  std::size_t neighbour_capacity = 0, peak_neighbours = 0, neighbours_dropped = 0;
 };
 
 // Called after each shape with the shapes done and the marks collected so far (progress bars).
