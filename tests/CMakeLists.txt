@@ -19,6 +19,8 @@ function(burin_test_suite name dir)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 300)
 endfunction()
 
+# Fixed-capacity containers of base/ against the standard ones (tests/base).
+burin_test_suite(base base burin::base)
 # CGAL: the exact point-in-mask test of the property tests (tests/core/exact_mask.cpp).
 burin_test_suite(core core burin::core nlohmann_json::nlohmann_json CGAL::CGAL)
 # White-box tests of engine internals (tests/core/test_engine_occupancy.cpp).

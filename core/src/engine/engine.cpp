@@ -73,6 +73,8 @@ bool make_plan(const ShapeView& s, const EngineOptions& options, Plan& plan) {
   // capacity over the example scenes (fig12-radial-direction; docs/firmware.md), so half the
   // point capacity keeps twice that in reserve; beyond it candidates are dropped (counted).
   if (options.seeding == Seeding::neighbour) plan.neighbour_capacity = plan.point_capacity / 2 + 16;
+  if (options.max_neighbours > 0)
+    plan.neighbour_capacity = std::min(plan.neighbour_capacity, options.max_neighbours);
   if (options.seeding == Seeding::line)
     plan.line_seed_capacity = 2 * to_count(std::hypot(W, H) / plan.min_spacing) + 3;
 

@@ -17,8 +17,10 @@ struct EngineOptions {
   double step = 0;           // mm; 0 = the shape's step, or its smallest spacing when that is 0 too
   int shape_index = 0;       // copied into every MarkView
   bool clip_to_mask = true;  // false only for tests that inspect raw streamlines
-  std::size_t max_points = 0;  // 0 = sized from the shape; a smaller cap (tests) ends the run
-                               // with too_many_points when reached
+  std::size_t max_points = 0;      // 0 = sized from the shape; a smaller cap (tests) ends the run
+                                   // with too_many_points when reached
+  std::size_t max_neighbours = 0;  // 0 = sized from the shape; a smaller ring (tests) drops
+                                   // more candidates (EngineRun::neighbours_dropped)
 };
 
 struct EngineRun {
