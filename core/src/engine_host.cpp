@@ -1,4 +1,5 @@
 // The engine's HatchingShape entry points: a ShapeView over the shape, then the engine proper.
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 
@@ -6,6 +7,16 @@
 #include "burin/core/shape_view_host.hpp"
 
 namespace burin {
+
+namespace {
+GridValues doubles(const double* values, std::size_t stride, std::size_t count) {
+  GridValues g;
+  g.f64 = count > 0 ? values : nullptr;
+  g.stride = stride;
+  g.count = count;
+  return g;
+}
+}  // namespace
 
 PolylineList HostShapeView::flatten(const std::vector<Polyline>& curves, Flat& flat) {
   for (const Polyline& c : curves) {
@@ -24,9 +35,13 @@ HostShapeView::HostShapeView(const HatchingShape& s) {
   view_.bbox = s.bbox;
   view_.cols = s.cols;
   view_.rows = s.rows;
-  view_.width = {s.width.cols, s.width.rows, s.width.values};
-  view_.spacing = {s.spacing.cols, s.spacing.rows, s.spacing.values};
-  view_.direction = {s.direction.cols, s.direction.rows, s.direction.values};
+  view_.width = doubles(s.width.values.data(), 1, s.width.values.size());
+  view_.spacing = doubles(s.spacing.values.data(), 1, s.spacing.values.size());
+  // The tensors' three channels, each a stride-3 view of the interleaved doubles.
+  static_assert(sizeof(Tensor) == 3 * sizeof(double) && offsetof(Tensor, yy) == 16);
+  const double* t = reinterpret_cast<const double*>(s.direction.values.data());
+  const std::size_t n = s.direction.values.size();
+  view_.direction = {doubles(t, 3, n), doubles(t + 1, 3, n), doubles(t + 2, 3, n)};
   view_.mask = flatten(s.mask, mask_);
   view_.barriers = flatten(s.barriers, barriers_);
   view_.step = s.step;

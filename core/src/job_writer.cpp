@@ -1,6 +1,7 @@
 // The job writer: the inverse of core/src/engine/job_reader.cpp, field for field.
 #include "burin/core/job_writer.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -51,6 +52,51 @@ void put_curves(Out& out, const std::vector<Polyline>& curves, const HatchingSha
     }
 }
 
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// The smallest k <= 9 for which every value is exactly m / 10^k with m an i32 (the reader's
+// division rounds as the scene parser rounded the decimal), or -1.
+int exact_decimals(const double* v, std::size_t n, std::size_t stride) {
+  double scale = 1;
+  for (int k = 0; k <= kJobMaxDecimals; ++k, scale *= 10) {
+    bool all = true;
+    for (std::size_t i = 0; i < n && all; ++i) {
+      const double m = std::nearbyint(v[i * stride] * scale);
+      // What the reader computes, from the i32 it will see (-0.0 comes back as +0.0: refused).
+      all = std::fabs(m) <= double(std::numeric_limits<std::int32_t>::max()) &&
+            same_bits(double(static_cast<std::int32_t>(m)) / scale, v[i * stride]);
+    }
+    if (all) return k;
+  }
+  return -1;
+}
+
+// One grid in its smallest exact coding: uniform, dec32, else f64.
+void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride) {
+  bool uniform = n > 0;
+  for (std::size_t i = 1; i < n && uniform; ++i) uniform = same_bits(v[i * stride], v[0]);
+  const int k = uniform ? -1 : exact_decimals(v, n, stride);
+  const GridCoding coding = uniform  ? GridCoding::uniform
+                            : k >= 0 ? GridCoding::dec32
+                                     : GridCoding::f64;
+  out.put(static_cast<std::uint8_t>(coding));
+  out.put(static_cast<std::uint8_t>(k >= 0 ? k : 0));
+  for (std::size_t i = 2; i < kJobGridHeaderBytes; ++i) out.put(std::uint8_t{0});
+  if (coding == GridCoding::uniform) {
+    out.put(v[0]);
+  } else if (coding == GridCoding::dec32) {
+    double scale = 1;
+    for (int j = 0; j < k; ++j) scale *= 10;
+    for (std::size_t i = 0; i < n; ++i)
+      out.put(static_cast<std::int32_t>(std::nearbyint(v[i * stride] * scale)));
+    out.pad8();
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out.put(v[i * stride]);
+  }
+}
+
 void put_shape(Out& out, const HatchingShape& s, double step) {
   const std::size_t start = out.bytes.size();
   const std::size_t name_bytes = (s.name.size() + 1 + 7) / 8 * 8;
@@ -68,13 +114,12 @@ void put_shape(Out& out, const HatchingShape& s, double step) {
   for (char c : s.name) out.put(c);
   out.put('\0');
   out.pad8();
-  for (double v : s.width.values) out.put(v);
-  for (double v : s.spacing.values) out.put(v);
-  for (const Tensor& t : s.direction.values) {
-    out.put(t.xx);
-    out.put(t.xy);
-    out.put(t.yy);
-  }
+  put_grid(out, s.width.values.data(), s.width.values.size(), 1);
+  put_grid(out, s.spacing.values.data(), s.spacing.values.size(), 1);
+  const std::size_t n = s.direction.values.size();
+  const Tensor* t = s.direction.values.data();
+  for (double Tensor::*channel : {&Tensor::xx, &Tensor::xy, &Tensor::yy})
+    put_grid(out, n > 0 ? &(t->*channel) : nullptr, n, 3);
   put_curves(out, s.mask, s);
   put_curves(out, s.barriers, s);
   out.patch(start, u32_of(out.bytes.size() - start, s));

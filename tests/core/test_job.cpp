@@ -3,6 +3,7 @@
 // a status (never read past the buffer: the ASan suite runs these too).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
@@ -86,9 +87,9 @@ TEST(Job, RoundTripGivesTheSceneShapesBitForBit) {
     EXPECT_EQ(v.step, engine_step(s, {}));
     ASSERT_EQ(v.width.size(), s.width.size());
     for (std::size_t i = 0; i < s.width.size(); ++i) {
-      EXPECT_EQ(v.width.values[i], s.width.values[i]);
-      EXPECT_EQ(v.spacing.values[i], s.spacing.values[i]);
-      EXPECT_EQ(v.direction.values[i], s.direction.values[i]);
+      EXPECT_EQ(v.width[i], s.width.values[i]);
+      EXPECT_EQ(v.spacing[i], s.spacing.values[i]);
+      EXPECT_EQ(v.direction[i], s.direction.values[i]);
     }
     ASSERT_EQ(v.mask.size(), s.mask.size());
     for (std::size_t c = 0; c < s.mask.size(); ++c) {
@@ -164,7 +165,8 @@ TEST(Job, HeaderFaultsHaveTheirOwnStatus) {
     return check_job(job.data(), job.size, h);
   };
   EXPECT_EQ(status_after([](auto& b) { b[0] = 'X'; }), JobStatus::bad_magic);
-  EXPECT_EQ(status_after([](auto& b) { b[4] = 2; }), JobStatus::bad_version);
+  EXPECT_EQ(status_after([](auto& b) { b[4] = 1; }), JobStatus::bad_version);  // f64 grids
+  EXPECT_EQ(status_after([](auto& b) { b[4] = 3; }), JobStatus::bad_version);
   EXPECT_EQ(status_after([](auto& b) { b[8] += 1; }), JobStatus::bad_length);
   EXPECT_EQ(status_after([](auto& b) { b[20] = 7; }), JobStatus::bad_seeding);
   EXPECT_EQ(status_after([](auto& b) { b[40] ^= 1; }), JobStatus::bad_crc);
@@ -190,12 +192,152 @@ TEST(Job, RecordValuesAreCheckedEvenWithAGoodCrc) {
     return check_job(job.data(), job.size, h);
   };
   const std::size_t record = kJobHeaderBytes, name = record + kJobRecordHeaderBytes;
-  const std::size_t width0 = name + 8, mask_points = width0 + 40 * 16 + 8;
+  // Uniform fields: five uniform grids of 16 bytes each, then one mask curve's end (8).
+  const std::size_t grids = name + 8;
+  for (std::size_t g = 0; g < kJobGridCount; ++g)
+    ASSERT_EQ(clean[grids + 16 * g], std::uint8_t(GridCoding::uniform)) << g;
+  const std::size_t width0 = grids + kJobGridHeaderBytes, mask_points = grids + 5 * 16 + 8;
   EXPECT_EQ(status_with(width0, 0.3), JobStatus::ok);  // the same value: still fine
   EXPECT_EQ(status_with(width0, std::nan("")), JobStatus::bad_value);
   EXPECT_EQ(status_with(record + 56, -1.0), JobStatus::bad_value);  // x1 < x0
   EXPECT_EQ(status_with(mask_points, 1e9), JobStatus::bad_value);   // far off the bbox
   EXPECT_EQ(status_with(mask_points, 25.0), JobStatus::ok);         // near it
+}
+
+// The job's bytes with the CRC made right again after an edit.
+std::vector<std::uint8_t> with_crc(std::vector<std::uint8_t> b) {
+  std::uint32_t crc = crc32_update(0, b.data(), 28);
+  crc = crc32_update(crc, b.data() + kJobHeaderBytes, b.size() - kJobHeaderBytes);
+  std::memcpy(b.data() + 28, &crc, 4);
+  return b;
+}
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Every value of the view equals the shape's bit for bit.
+void expect_same_grids(const ShapeView& v, const HatchingShape& s) {
+  ASSERT_EQ(v.width.size(), s.width.values.size());
+  ASSERT_EQ(v.spacing.size(), s.spacing.values.size());
+  ASSERT_EQ(v.direction.size(), s.direction.values.size());
+  for (std::size_t i = 0; i < v.width.size(); ++i) {
+    ASSERT_TRUE(same_bits(v.width[i], s.width.values[i])) << i << ": " << s.width.values[i];
+    ASSERT_TRUE(same_bits(v.spacing[i], s.spacing.values[i])) << i;
+    const Tensor t = v.direction[i], u = s.direction.values[i];
+    ASSERT_TRUE(same_bits(t.xx, u.xx) && same_bits(t.xy, u.xy) && same_bits(t.yy, u.yy)) << i;
+  }
+}
+
+// The 50 mm test shape: decimal widths and tensors go as i32, the constant spacing once; the
+// job is 40% of what f64 grids take, and reads back bit for bit.
+TEST(Job, DecimalAndUniformGridsAreCodedCompactlyAndExactly) {
+  const Scene scene =
+      load_scene(std::string(BURIN_SOURCE_DIR) + "/tests/data/firmware/square-50mm.json");
+  const HatchingShape& s = scene.shapes.at(0);
+  const std::vector<std::uint8_t> bytes = pack_job(scene, {});
+  const std::size_t cells = s.width.values.size();
+  EXPECT_LT(bytes.size(), 40 * cells * 45 / 100);
+  const std::size_t grids = kJobHeaderBytes + kJobRecordHeaderBytes + 16;  // name: 12 bytes
+  const std::size_t dec = kJobGridHeaderBytes + 4 * cells;
+  const std::size_t at[] = {grids, grids + dec, grids + dec + 16, grids + 2 * dec + 16,
+                            grids + 3 * dec + 16};
+  const GridCoding coding[] = {GridCoding::dec32, GridCoding::uniform, GridCoding::dec32,
+                               GridCoding::dec32, GridCoding::dec32};
+  const int decimals[] = {4, 0, 6, 6, 6};
+  for (int g = 0; g < 5; ++g) {
+    EXPECT_EQ(bytes[at[g]], std::uint8_t(coding[g])) << g;
+    EXPECT_EQ(bytes[at[g] + 1], decimals[g]) << g;
+  }
+  Aligned job(bytes);
+  JobHeader h;
+  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+  JobShapes shapes(job.data(), h);
+  ShapeView v;
+  ASSERT_TRUE(shapes.next(v));
+  expect_same_grids(v, s);
+}
+
+// Random grids of every kind — decimals of 0 to 12 places, arbitrary doubles, constants,
+// -0.0, values past i32 — come back bit for bit, whatever coding the writer picked.
+TEST(Job, RandomGridsRoundTripBitForBit) {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> kind(0, 5), places(0, 12), side(1, 9);
+  std::uniform_int_distribution<std::int64_t> mantissa(-3000000000LL, 3000000000LL);
+  std::uniform_real_distribution<double> real(-5, 5);
+  std::size_t coded[3] = {0, 0, 0};
+  for (int trial = 0; trial < 300; ++trial) {
+    HatchingShape s = test::square_shape(20, side(rng), 1.0, 0.3, 30);
+    int p = 0;  // decimal places of this grid (as a scene file's numbers would have)
+    auto value = [&](int k, bool positive) {
+      double v = 0;
+      switch (k) {
+        case 0:
+          v = double(mantissa(rng) % 2000000000) / std::pow(10.0, p);
+          break;
+        case 1:
+          v = real(rng);
+          break;
+        case 2:
+          v = 0.25;
+          break;
+        case 3:
+          v = -0.0;
+          break;
+        case 4:
+          v = double(mantissa(rng)) * 1e3;
+          break;
+        default:
+          v = std::nextafter(double(mantissa(rng) % 1000) / 100, 1e9);
+          break;
+      }
+      return positive ? std::fabs(v) + 0.5 : v;
+    };
+    const int wk = kind(rng), sk = kind(rng), tk = kind(rng);
+    p = places(rng);
+    for (double& w : s.width.values) w = value(wk, false);
+    p = places(rng);
+    for (double& sp : s.spacing.values) sp = value(sk, true);
+    p = places(rng);
+    for (Tensor& t : s.direction.values) t = {value(tk, false), value(tk, false), value(tk, false)};
+    if (trial % 3 == 0) s.width.values.back() = value(kind(rng), false);  // mixed grids
+    Scene scene;
+    scene.shapes = {s};
+    const std::vector<std::uint8_t> bytes = pack_job(scene, {});
+    const std::uint8_t c = bytes[kJobHeaderBytes + kJobRecordHeaderBytes + 8];
+    ASSERT_LE(c, 2);
+    ++coded[c];
+    Aligned job(bytes);
+    JobHeader h;
+    ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok) << trial;
+    JobShapes shapes(job.data(), h);
+    ShapeView v;
+    ASSERT_TRUE(shapes.next(v));
+    SCOPED_TRACE(trial);
+    expect_same_grids(v, s);
+  }
+  for (std::size_t n : coded)
+    EXPECT_GT(n, 20u) << "every coding drawn: " << coded[0] << " " << coded[1] << " " << coded[2];
+}
+
+TEST(Job, UnknownGridCodingsAreRefused) {
+  const Scene scene =
+      load_scene(std::string(BURIN_SOURCE_DIR) + "/tests/data/firmware/square-50mm.json");
+  const std::vector<std::uint8_t> clean = pack_job(scene, {});
+  const std::size_t width = kJobHeaderBytes + kJobRecordHeaderBytes + 16;
+  auto status_with = [&](std::size_t at, std::uint8_t v) {
+    std::vector<std::uint8_t> b = clean;
+    b[at] = v;
+    Aligned job(with_crc(b));
+    JobHeader h;
+    return check_job(job.data(), job.size, h);
+  };
+  ASSERT_EQ(clean[width], std::uint8_t(GridCoding::dec32));
+  EXPECT_EQ(status_with(width + 1, 4), JobStatus::ok);
+  EXPECT_EQ(status_with(width, 3), JobStatus::bad_record);       // no such coding
+  EXPECT_EQ(status_with(width + 1, 10), JobStatus::bad_record);  // more than 9 decimals
+  EXPECT_EQ(status_with(width + 5, 1), JobStatus::bad_record);   // reserved byte
+  EXPECT_NE(status_with(width, 0), JobStatus::ok);               // f64 would need twice the bytes
 }
 
 TEST(Job, Crc32MatchesTheStandardCheckValue) {

@@ -23,9 +23,17 @@ int hatch_f32(const NeutralShape& n, NeutralEmit emit, void* context) {
   v.bbox = {float(n.bbox[0]), float(n.bbox[1]), float(n.bbox[2]), float(n.bbox[3])};
   v.cols = n.cols;
   v.rows = n.rows;
-  v.width = {n.cols, n.rows, width};
-  v.spacing = {n.cols, n.rows, spacing};
-  v.direction = {n.cols, n.rows, tensors};
+  auto grid = [](const auto* p, std::size_t stride, std::size_t count) {
+    GridValues g;
+    g.f64 = p;
+    g.stride = stride;
+    g.count = count;
+    return g;
+  };
+  v.width = grid(width.data(), 1, cells);
+  v.spacing = grid(spacing.data(), 1, cells);
+  v.direction = {grid(&tensors.data()->xx, 3, cells), grid(&tensors.data()->xy, 3, cells),
+                 grid(&tensors.data()->yy, 3, cells)};
   v.mask = {mask.data(), n.mask_ends, n.mask_curves};
   v.barriers = {barriers.data(), n.barrier_ends, n.barrier_curves};
   v.step = float(n.step);

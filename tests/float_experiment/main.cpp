@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   if (argc != 4) return 2;
   const Scene scene = load_scene(argv[1]);
   const std::vector<Mark> host = hatch_scene(scene, {});
-  // The job's flat arrays are exactly what the float side needs.
+  // The job's arrays, decoded, are exactly what the float side needs.
   const std::vector<std::uint8_t> job = pack_job(scene, {});
   JobHeader h;
   if (check_job(job.data(), job.size(), h) != JobStatus::ok) return 1;
@@ -26,6 +26,14 @@ int main(int argc, char** argv) {
   std::vector<Mark> f32;
   int index = 0;
   while (shapes.next(v)) {
+    // The job's coded grids decoded to plain doubles, as the float side copies them.
+    std::vector<double> width(v.width.size()), spacing(v.spacing.size()), tensors;
+    for (std::size_t i = 0; i < width.size(); ++i) {
+      width[i] = v.width[i];
+      spacing[i] = v.spacing[i];
+      const Tensor t = v.direction[i];
+      tensors.insert(tensors.end(), {t.xx, t.xy, t.yy});
+    }
     NeutralShape n{v.name,
                    v.pen,
                    v.cols,
@@ -33,9 +41,9 @@ int main(int argc, char** argv) {
                    int(h.seeding),
                    {v.bbox.x0, v.bbox.y0, v.bbox.x1, v.bbox.y1},
                    v.step,
-                   v.width.values.data(),
-                   v.spacing.values.data(),
-                   &v.direction.values.data()->xx,
+                   width.data(),
+                   spacing.data(),
+                   tensors.data(),
                    &v.mask.points->x,
                    &v.barriers.points->x,
                    v.mask.ends,

@@ -34,6 +34,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     burin::EngineOptions eo;
     eo.seeding = h.seeding;
     (void)burin::engine_bytes_needed(v, eo);
+    // Every grid value, whatever its coding, is read: the sanitizers see any overrun.
+    double sum = 0;
+    for (std::size_t i = 0; i < v.width.size(); ++i)
+      sum += v.width[i] + v.spacing[i] + v.direction[i].xx + v.direction[i].xy + v.direction[i].yy;
+    if (sum != sum && v.width.dec != nullptr) __builtin_trap();  // decimals are always finite
     for (const auto curve : v.mask)
       for (burin::Vec2 p : curve) (void)p;
     for (const auto curve : v.barriers)

@@ -11,8 +11,10 @@ double engine_step(const ShapeView& shape, const EngineOptions& options) {
   if (options.step > 0) return options.step;
   if (shape.step > 0) return shape.step;
   double lo = 0;
-  for (double s : shape.spacing.values)
+  for (std::size_t i = 0; i < shape.spacing.size(); ++i) {
+    const double s = shape.spacing[i];
     if (s > 0 && (lo == 0 || s < lo)) lo = s;
+  }
   return lo;
 }
 
@@ -46,15 +48,16 @@ bool make_plan(const ShapeView& s, const EngineOptions& options, Plan& plan) {
     return false;
   plan = Plan{};
   plan.cells = cells;
-  plan.min_spacing = s.spacing.values[0];
-  plan.max_spacing = s.spacing.values[0];
-  for (double v : s.spacing.values) {
+  plan.min_spacing = s.spacing[0];
+  plan.max_spacing = s.spacing[0];
+  for (std::size_t i = 0; i < cells; ++i) {
+    const double v = s.spacing[i];
     if (!(v > 0) || !std::isfinite(v)) return false;
     plan.min_spacing = std::min(plan.min_spacing, v);
     plan.max_spacing = std::max(plan.max_spacing, v);
   }
-  for (double v : s.width.values)
-    if (!std::isfinite(v)) return false;
+  for (std::size_t i = 0; i < cells; ++i)
+    if (!std::isfinite(s.width[i])) return false;
   plan.constant_spacing = plan.min_spacing == plan.max_spacing;
   plan.step = engine_step(s, options);
   if (!(plan.step > 0) || !std::isfinite(plan.step)) return false;

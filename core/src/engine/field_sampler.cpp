@@ -22,9 +22,9 @@ bool tensor_direction(double xx, double xy, double yy, Vec2& dir) {
 
 void FieldSampler::init(const ShapeView& shape, const std::uint8_t* dead,
                         const SegmentGrid* barriers) {
-  width_ = shape.width.values.data();
-  spacing_ = shape.spacing.values.data();
-  dir_ = shape.direction.values.data();
+  width_ = shape.width;
+  spacing_ = shape.spacing;
+  dir_ = shape.direction;
   dead_ = dead;
   barriers_ = barriers != nullptr && !barriers->empty() ? barriers : nullptr;
   x0_ = shape.bbox.x0;
@@ -123,18 +123,19 @@ bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
 bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
   // Where every blended cell holds the same tensor (a constant region) the blend is that
   // tensor up to rounding, so its eigenvector is computed once and reused.
-  const Tensor* first = nullptr;
+  Tensor t[4];
+  int first = -1;
   bool uniform = true;
   for (int k = 0; k < 4; ++k) {
     if (st.w[k] == 0) continue;
-    const Tensor& t = dir_[st.idx[k]];
-    if (first == nullptr) first = &t;
-    uniform = uniform && t == *first;
+    t[k] = dir_[st.idx[k]];
+    if (first < 0) first = k;
+    uniform = uniform && t[k] == t[first];
   }
-  if (uniform && first != nullptr) {
-    if (!(cached_ && *first == cached_tensor_)) {
-      cached_tensor_ = *first;
-      cached_dir_valid_ = tensor_direction(first->xx, first->xy, first->yy, cached_dir_);
+  if (uniform && first >= 0) {
+    if (!(cached_ && t[first] == cached_tensor_)) {
+      cached_tensor_ = t[first];
+      cached_dir_valid_ = tensor_direction(t[first].xx, t[first].xy, t[first].yy, cached_dir_);
       cached_ = true;
     }
     dir = cached_dir_;
@@ -143,10 +144,9 @@ bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
   double xx = 0, xy = 0, yy = 0;
   for (int k = 0; k < 4; ++k) {
     if (st.w[k] == 0) continue;
-    const Tensor& t = dir_[st.idx[k]];
-    xx += st.w[k] * t.xx;
-    xy += st.w[k] * t.xy;
-    yy += st.w[k] * t.yy;
+    xx += st.w[k] * t[k].xx;
+    xy += st.w[k] * t[k].xy;
+    yy += st.w[k] * t[k].yy;
   }
   return tensor_direction(xx, xy, yy, dir);
 }

@@ -45,9 +45,8 @@ class FieldSampler {
   bool stencil(Vec2 p, Stencil& st) const;  // false: indeterminate
   FieldSample blend(Vec2 p, bool scalars, bool dir) const;
   bool direction(const Stencil& st, Vec2& dir) const;
-  const double* width_ = nullptr;
-  const double* spacing_ = nullptr;
-  const Tensor* dir_ = nullptr;
+  GridValues width_, spacing_;
+  TensorValues dir_;
   const std::uint8_t* dead_ = nullptr;
   const SegmentGrid* barriers_ = nullptr;
   double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1, inv_cw_ = 1, inv_ch_ = 1;

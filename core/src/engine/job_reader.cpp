@@ -84,6 +84,41 @@ bool points_near(const std::uint8_t* p, std::uint32_t n, const BBox& box) {
 
 enum class Parse { ok, bad_record, bad_value };
 
+constexpr double kPow10[kJobMaxDecimals + 1] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+
+// Reads the grid at p (at most `room` bytes) into g; `size` gets its bytes.
+Parse parse_grid(const std::uint8_t* p, std::uint64_t room, std::uint64_t cells, GridValues& g,
+                 std::uint64_t& size) {
+  if (room < kJobGridHeaderBytes) return Parse::bad_record;
+  for (std::size_t i = 2; i < kJobGridHeaderBytes; ++i)
+    if (p[i] != 0) return Parse::bad_record;
+  const std::uint8_t* values = p + kJobGridHeaderBytes;
+  g = GridValues{};
+  g.count = std::size_t(cells);
+  switch (static_cast<GridCoding>(p[0])) {
+    case GridCoding::f64:
+      size = kJobGridHeaderBytes + 8 * cells;
+      if (p[1] != 0 || size > room) return Parse::bad_record;
+      if (!all_finite(values, cells)) return Parse::bad_value;
+      g.f64 = reinterpret_cast<const double*>(values);
+      return Parse::ok;
+    case GridCoding::uniform:
+      size = kJobGridHeaderBytes + 8;
+      if (p[1] != 0 || size > room) return Parse::bad_record;
+      if (!all_finite(values, 1)) return Parse::bad_value;
+      g.f64 = reinterpret_cast<const double*>(values);
+      g.stride = 0;
+      return Parse::ok;
+    case GridCoding::dec32:
+      size = kJobGridHeaderBytes + pad8(4 * cells);
+      if (p[1] > kJobMaxDecimals || size > room) return Parse::bad_record;
+      g.dec = reinterpret_cast<const std::int32_t*>(values);
+      g.divisor = kPow10[p[1]];
+      return Parse::ok;
+  }
+  return Parse::bad_record;
+}
+
 // Parses the record at `offset` into `size`; fills `shape` if given.
 Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, ShapeView* shape,
                    std::size_t& record_size) {
@@ -98,37 +133,44 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, S
   if (cols <= 0 || rows <= 0 || u32_at(r + 36) != 0) return Parse::bad_record;
   const std::uint64_t cells = std::uint64_t(cols) * std::uint64_t(rows);
   if (cells > kJobMaxCells) return Parse::bad_value;
-  const std::uint64_t need = kJobRecordHeaderBytes + std::uint64_t(name_bytes) + 40 * cells +
-                             curve_bytes(mc, mp) + curve_bytes(bc, bp);
-  if (need != size) return Parse::bad_record;
+  const std::uint64_t fixed = kJobRecordHeaderBytes + std::uint64_t(name_bytes);
+  if (fixed > size) return Parse::bad_record;
   const std::uint8_t* name = r + kJobRecordHeaderBytes;
   if (std::memchr(name, 0, name_bytes) == nullptr) return Parse::bad_record;
-  const std::uint8_t* grids = name + name_bytes;
-  const std::uint8_t* mask_ends = grids + 40 * cells;
+  GridValues grid[kJobGridCount];
+  std::uint64_t grid_bytes = 0;
+  for (GridValues& g : grid) {
+    std::uint64_t n = 0;
+    const Parse p =
+        parse_grid(name + name_bytes + grid_bytes, size - fixed - grid_bytes, cells, g, n);
+    if (p != Parse::ok) return p;
+    grid_bytes += n;
+  }
+  const std::uint64_t need = fixed + grid_bytes + curve_bytes(mc, mp) + curve_bytes(bc, bp);
+  if (need != size) return Parse::bad_record;
+  const std::uint8_t* mask_ends = name + name_bytes + grid_bytes;
   const std::uint8_t* mask_points = mask_ends + pad8(4 * std::uint64_t(mc));
   const std::uint8_t* barrier_ends = mask_points + 16 * std::uint64_t(mp);
   const std::uint8_t* barrier_points = barrier_ends + pad8(4 * std::uint64_t(bc));
   if (!ends_ok(mask_ends, mc, mp) || !ends_ok(barrier_ends, bc, bp)) return Parse::bad_record;
   const BBox box{f64_at(r + 40), f64_at(r + 48), f64_at(r + 56), f64_at(r + 64)};
   if (!all_finite(r + 40, 5) || !(box.x0 < box.x1) || !(box.y0 < box.y1) || !finite(box.width()) ||
-      !finite(box.height()) || !(f64_at(r + 72) >= 0) || !all_finite(grids, 5 * cells) ||
-      !points_near(mask_points, mp, box) || !points_near(barrier_points, bp, box))
+      !finite(box.height()) || !(f64_at(r + 72) >= 0) || !points_near(mask_points, mp, box) ||
+      !points_near(barrier_points, bp, box))
     return Parse::bad_value;
   record_size = size;
   if (shape != nullptr) {
     // Every offset is a multiple of 8 from an 8-aligned base (check_job), so the arrays can be
     // read in place.
-    const auto* doubles = reinterpret_cast<const double*>(grids);
     shape->name = reinterpret_cast<const char*>(name);
     shape->pen = pen;
     shape->bbox = box;
     shape->step = f64_at(r + 72);
     shape->cols = cols;
     shape->rows = rows;
-    shape->width = {cols, rows, {doubles, std::size_t(cells)}};
-    shape->spacing = {cols, rows, {doubles + cells, std::size_t(cells)}};
-    shape->direction = {
-        cols, rows, {reinterpret_cast<const Tensor*>(doubles + 2 * cells), std::size_t(cells)}};
+    shape->width = grid[0];
+    shape->spacing = grid[1];
+    shape->direction = {grid[2], grid[3], grid[4]};
     shape->mask = {reinterpret_cast<const Vec2*>(mask_points),
                    reinterpret_cast<const std::uint32_t*>(mask_ends), mc};
     shape->barriers = {reinterpret_cast<const Vec2*>(barrier_points),
@@ -138,7 +180,7 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, S
 }
 }  // namespace
 
-static_assert(sizeof(Tensor) == 24 && sizeof(Vec2) == 16, "job arrays are read in place");
+static_assert(sizeof(Vec2) == 16, "job arrays are read in place");
 
 const char* describe(JobStatus status) {
   const auto i = static_cast<std::size_t>(status);

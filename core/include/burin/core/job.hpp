@@ -5,7 +5,7 @@
 //
 // Layout (all offsets in bytes; see docs/firmware.md):
 //   header, 32 bytes:
-//     0 u32 magic "BJOB"   4 u16 version (1)   6 u16 header bytes (32)
+//     0 u32 magic "BJOB"   4 u16 version (2)   6 u16 header bytes (32)
 //     8 u32 total bytes (header included)      12 u32 shape count
 //    16 u32 arena bytes (largest engine_bytes_needed() of any shape, measured by the writer)
 //    20 u8 seeding (0 grid, 1 line, 2 neighbour)  21..27 zero
@@ -15,7 +15,10 @@
 //    12 i32 cols  16 i32 rows  20 u32 mask curves  24 u32 mask points
 //    28 u32 barrier curves  32 u32 barrier points  36 u32 zero
 //    40 f64 bbox x0 y0 x1 y1 (mm)  72 f64 step (mm)  80 name
-//    then f64 width[cells], f64 spacing[cells], f64 tensors[3 cells] (xx xy yy),
+//    then five grids, width, spacing (mm), tensor xx, xy, yy, each an 8-byte grid header
+//      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2..7 zero
+//    and its values: f64[cells], or one f64 (uniform), or i32[cells] padded to 8 (dec32:
+//    value = m / 10^k, correctly rounded; the writer picks it only where that is exact);
 //    u32 mask ends[curves] (padded to 8), f64 mask points[2 n] (x y, mm),
 //    u32 barrier ends[curves] (padded to 8), f64 barrier points[2 n].
 #pragma once
@@ -28,7 +31,7 @@
 namespace burin {
 
 constexpr std::uint32_t kJobMagic = 0x424f4a42u;  // "BJOB" read as a little-endian u32
-constexpr std::uint16_t kJobVersion = 1;
+constexpr std::uint16_t kJobVersion = 2;          // 2: coded grids (version 1: f64 grids only)
 constexpr std::size_t kJobHeaderBytes = 32;
 constexpr std::size_t kJobRecordHeaderBytes = 80;
 
@@ -47,6 +50,17 @@ enum class JobStatus : std::uint8_t {
   bad_seeding = 9,  // seeding byte out of range
   bad_value = 10,   // a number not finite, a grid over 4e6 cells, a point far off the bbox
 };
+
+// How one grid's values are stored (stable numbers). Every coding is exact: a job hatches the
+// very marks the scene does.
+enum class GridCoding : std::uint8_t {
+  f64 = 0,      // one double per cell
+  uniform = 1,  // one double for the whole grid
+  dec32 = 2,    // one i32 m per cell and a decimal count k: value m / 10^k
+};
+constexpr std::size_t kJobGridCount = 5;  // width, spacing, tensor xx, xy, yy
+constexpr std::size_t kJobGridHeaderBytes = 8;
+constexpr int kJobMaxDecimals = 9;
 
 // Limits the reader enforces (as the scene loader does), so that no job can make the engine's
 // set-up loops run unbounded: grid cells, and how far curves may reach beyond the bbox (in

@@ -36,21 +36,37 @@ struct PolylineList {
   iterator end() const { return {this, count}; }
 };
 
-template <class T>
-struct GridView {
-  int cols = 0, rows = 0;
-  std::span<const T> values;  // cols * rows, row-major from the top row
-  std::size_t size() const { return values.size(); }
+// One grid's values (cols * rows, row-major from the top row) in the form they are stored, each
+// exact: doubles (a stride of 3 views one channel of interleaved tensors, a stride of 0 is a
+// uniform grid stored once), or decimal integers m / 10^k, the quotient correctly rounded as a
+// parser rounds "m e-k" — the job format's compact codings (burin/core/job.hpp).
+struct GridValues {
+  const double* f64 = nullptr;  // value i is f64[i * stride] ...
+  std::size_t stride = 1;
+  const std::int32_t* dec = nullptr;  // ... or, when set, dec[i] / divisor
+  double divisor = 1;                 // 10^k, k in 0 .. 9
+  std::size_t count = 0;
+
+  std::size_t size() const { return count; }
+  double operator[](std::size_t i) const {
+    return dec != nullptr ? static_cast<double>(dec[i]) / divisor : f64[i * stride];
+  }
+};
+
+struct TensorValues {
+  GridValues xx, xy, yy;
+  std::size_t size() const { return xx.size(); }
+  Tensor operator[](std::size_t i) const { return {xx[i], xy[i], yy[i]}; }
 };
 
 struct ShapeView {
   const char* name = "";  // NUL-terminated; copied into every MarkView
   int pen = 1;
-  BBox bbox;                 // mm
-  int cols = 0, rows = 0;    // field resolution
-  GridView<double> width;    // mm
-  GridView<double> spacing;  // mm
-  GridView<Tensor> direction;
+  BBox bbox;               // mm
+  int cols = 0, rows = 0;  // field resolution
+  GridValues width;        // mm
+  GridValues spacing;      // mm
+  TensorValues direction;
   PolylineList mask;      // closed curves, even-odd
   PolylineList barriers;  // open polylines
   double step = 0;        // mm; 0 = smallest spacing
