@@ -8,8 +8,7 @@ set(fw_dir ${CMAKE_BINARY_DIR}/firmware-build)
 set(run ${CMAKE_CURRENT_SOURCE_DIR}/run_fw_test.sh)
 set(scenes
   default ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
-  fig02-barrier ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-barrier.json
-  square-50mm ${PROJECT_SOURCE_DIR}/tests/data/firmware/square-50mm.json)
+  fig02-barrier ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-barrier.json)
 
 if(BURIN_ARM_GXX AND BURIN_QEMU_ARM AND BURIN_PYTHON3)
   include(ExternalProject)
@@ -47,6 +46,9 @@ foreach(i RANGE 0 ${last} 2)
   list(GET scenes ${j} file)
   burin_fw_test(same-marks-${name} same-marks ${file})
 endforeach()
+# Issue 14's budget: the 50 x 50 mm shape on a 50 x 50 grid in 256 KiB of RAM, same marks too.
+burin_fw_test(ram-budget-square-50mm ram-budget
+  ${PROJECT_SOURCE_DIR}/tests/data/firmware/square-50mm.json 262144)
 burin_fw_test(heap-trap heap-trap ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)
 burin_fw_test(arena-too-big too-big ${PROJECT_SOURCE_DIR}/configs/scenes/illustration-a3.json)
 burin_fw_test(damaged-job damaged ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)

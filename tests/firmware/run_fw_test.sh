@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One firmware test under QEMU (tests/firmware/CMakeLists.txt sets BURIN, FW_DIR, ROOT, WORK):
 #   same-marks SCENE  the MCU's marks equal the host's (counts; x, y, width within 1e-3 mm)
+#   ram-budget SCENE BYTES  the same, and the "ram:" line (static + job + arena + stack
+#                     high-water) is at most BYTES
 #   heap-trap SCENE   the image with a malloc() at start ends with a trap frame naming it
 #   too-big SCENE     a job whose arena exceeds the firmware's is refused with too_big
 #   damaged SCENE     a job with one flipped byte is refused with a CRC mismatch
@@ -23,6 +25,16 @@ case $mode in
     qemu burin_fw "$job"
     "$BURIN" unpack "$reply" --job "$job" -o "$WORK/mcu.json" --icount-shift 0
     python3 "$ROOT/scripts/compare-marks.py" "$WORK/host.json" "$WORK/mcu.json" 1e-3 ;;
+  ram-budget)
+    budget=$3
+    "$BURIN" hatch "$scene" -o "$WORK/host.json" -q
+    qemu burin_fw "$job"
+    "$BURIN" unpack "$reply" --job "$job" -o "$WORK/mcu.json" --icount-shift 0 | tee "$WORK/unpack.out"
+    python3 "$ROOT/scripts/compare-marks.py" "$WORK/host.json" "$WORK/mcu.json" 1e-3
+    ram=$(sed -n 's/^ram: \([0-9]*\) bytes.*/\1/p' "$WORK/unpack.out")
+    [ -n "$ram" ] || { echo "no 'ram: N bytes' line in the firmware's report"; exit 1; }
+    echo "ram $ram bytes, budget $budget bytes"
+    [ "$ram" -le "$budget" ] || { echo "over the RAM budget by $((ram - budget)) bytes"; exit 1; } ;;
   heap-trap)
     if qemu burin_fw_heap_selftest "$job"; then echo "QEMU exit 0 despite malloc"; exit 1; fi
     expect_refusal "trapped: malloc" ;;
