@@ -25,6 +25,14 @@ void FieldSampler::init(const ShapeView& shape, const std::uint8_t* dead,
   width_ = shape.width;
   spacing_ = shape.spacing;
   dir_ = shape.direction;
+  auto plain = [](const GridValues& g) { return g.dec == nullptr && g.stride == 1; };
+  width_f64_ = plain(width_) ? width_.f64 : nullptr;
+  spacing_f64_ = plain(spacing_) ? spacing_.f64 : nullptr;
+  const TensorValues& t = dir_;
+  const bool interleaved = t.xx.dec == nullptr && t.xy.dec == nullptr && t.yy.dec == nullptr &&
+                           t.xx.stride == 3 && t.xy.stride == 3 && t.yy.stride == 3 &&
+                           t.xy.f64 == t.xx.f64 + 1 && t.yy.f64 == t.xx.f64 + 2;
+  tensors_ = interleaved ? reinterpret_cast<const Tensor*>(t.xx.f64) : nullptr;
   dead_ = dead;
   barriers_ = barriers != nullptr && !barriers->empty() ? barriers : nullptr;
   x0_ = shape.bbox.x0;
@@ -121,21 +129,33 @@ bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
 }
 
 bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
+  if (tensors_ != nullptr)
+    return direction_with(st, dir, [&](int k) -> const Tensor& { return tensors_[st.idx[k]]; });
+  // Coded grids (a job): each cell's tensor decoded once (a division per value for decimals).
+  Tensor t[4];
+  for (int k = 0; k < 4; ++k)
+    if (st.w[k] != 0) t[k] = dir_[st.idx[k]];
+  return direction_with(st, dir, [&](int k) -> const Tensor& { return t[k]; });
+}
+
+template <class Get>
+bool FieldSampler::direction_with(const Stencil& st, Vec2& dir, Get tensor_at) const {
   // Where every blended cell holds the same tensor (a constant region) the blend is that
   // tensor up to rounding, so its eigenvector is computed once and reused.
-  Tensor t[4];
   int first = -1;
   bool uniform = true;
   for (int k = 0; k < 4; ++k) {
     if (st.w[k] == 0) continue;
-    t[k] = dir_[st.idx[k]];
-    if (first < 0) first = k;
-    uniform = uniform && t[k] == t[first];
+    if (first < 0)
+      first = k;
+    else
+      uniform = uniform && tensor_at(k) == tensor_at(first);
   }
   if (uniform && first >= 0) {
-    if (!(cached_ && t[first] == cached_tensor_)) {
-      cached_tensor_ = t[first];
-      cached_dir_valid_ = tensor_direction(t[first].xx, t[first].xy, t[first].yy, cached_dir_);
+    const Tensor t = tensor_at(first);
+    if (!(cached_ && t == cached_tensor_)) {
+      cached_tensor_ = t;
+      cached_dir_valid_ = tensor_direction(t.xx, t.xy, t.yy, cached_dir_);
       cached_ = true;
     }
     dir = cached_dir_;
@@ -144,9 +164,10 @@ bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
   double xx = 0, xy = 0, yy = 0;
   for (int k = 0; k < 4; ++k) {
     if (st.w[k] == 0) continue;
-    xx += st.w[k] * t[k].xx;
-    xy += st.w[k] * t[k].xy;
-    yy += st.w[k] * t[k].yy;
+    const Tensor& t = tensor_at(k);
+    xx += st.w[k] * t.xx;
+    xy += st.w[k] * t.xy;
+    yy += st.w[k] * t.yy;
   }
   return tensor_direction(xx, xy, yy, dir);
 }
@@ -155,12 +176,19 @@ FieldSample FieldSampler::blend(Vec2 p, bool scalars, bool dir) const {
   FieldSample s;
   Stencil st;
   if (!stencil(p, st)) return s;
-  if (scalars)
+  if (scalars && width_f64_ != nullptr && spacing_f64_ != nullptr) {
+    for (int k = 0; k < 4; ++k) {
+      if (st.w[k] == 0) continue;
+      s.width += st.w[k] * width_f64_[st.idx[k]];
+      s.spacing += st.w[k] * spacing_f64_[st.idx[k]];
+    }
+  } else if (scalars) {
     for (int k = 0; k < 4; ++k) {
       if (st.w[k] == 0) continue;
       s.width += st.w[k] * width_[st.idx[k]];
       s.spacing += st.w[k] * spacing_[st.idx[k]];
     }
+  }
   s.valid = true;
   if (dir) s.dir_valid = direction(st, s.dir);
   return s;

@@ -45,8 +45,16 @@ class FieldSampler {
   bool stencil(Vec2 p, Stencil& st) const;  // false: indeterminate
   FieldSample blend(Vec2 p, bool scalars, bool dir) const;
   bool direction(const Stencil& st, Vec2& dir) const;
+  template <class Get>
+  bool direction_with(const Stencil& st, Vec2& dir, Get tensor_at) const;  // tensor_at(k): slot k
   GridValues width_, spacing_;
   TensorValues dir_;
+  // Plain arrays when the grids are plain doubles (always on the host): read directly, the
+  // coded forms' per-value decoding costs a tenth of the engine's time.
+  const double* width_f64_ = nullptr;
+  const double* spacing_f64_ = nullptr;
+  const Tensor* tensors_ =
+      nullptr;  // the three channels interleaved, as a HatchingShape holds them
   const std::uint8_t* dead_ = nullptr;
   const SegmentGrid* barriers_ = nullptr;
   double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1, inv_cw_ = 1, inv_ch_ = 1;
