@@ -9,7 +9,8 @@ enum class EngineStatus : std::uint8_t {
   ok = 0,
   arena_exhausted = 1,      // the arena given is smaller than bytes_needed()
   too_many_points = 2,      // occupancy / mark point capacity reached
-  too_many_seeds = 3,       // seed queue capacity reached
+  too_many_seeds = 3,       // seed queue capacity reached (kept for its number: the neighbour
+                            // ring now drops candidates instead, EngineRun::neighbours_dropped)
   too_many_marks = 4,       // mark capacity reached
   invalid_shape = 5,        // empty grid, non-positive spacing, bbox of zero size
   sink_stopped = 6,         // the mark sink asked to stop
