@@ -115,7 +115,7 @@ void Engine::carve(Carver& carver) {
   spacing_ = carver.take<double>(buffer);
   dirs_ = carver.take<Vec2>(buffer);
   neighbours_.reset(carver.take<Candidate>(plan_.neighbour_capacity), plan_.neighbour_capacity);
-  line_seeds_ = carver.take<Vec2>(plan_.line_seed_capacity);
+  line_seeds_.reset(carver.take<Vec2>(plan_.line_seed_capacity), plan_.line_seed_capacity);
   secondary_ = carver.take<SecondarySeed>(plan_.secondary_capacity);
 }
 

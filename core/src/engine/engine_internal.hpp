@@ -6,6 +6,7 @@
 
 #include "arena.hpp"
 #include "burin/base/fixed_ring.hpp"
+#include "burin/base/fixed_vector.hpp"
 #include "burin/core/engine.hpp"
 #include "field_sampler.hpp"
 #include "mask_test.hpp"
@@ -115,8 +116,8 @@ class Engine {
   Vec2* dirs_ = nullptr;
 
   FixedRing<Candidate> neighbours_;
-  Vec2* line_seeds_ = nullptr;
-  std::size_t line_seed_head_ = 0, line_seed_count_ = 0;
+  FixedVector<Vec2> line_seeds_;
+  std::size_t line_seed_head_ = 0;  // the next one to try
   SecondarySeed* secondary_ = nullptr;
   std::size_t secondary_head_ = 0, secondary_tail_ = 0;  // ring positions (mod capacity)
   SecondarySeed popped_secondary_{};

@@ -33,6 +33,8 @@ void FieldSampler::init(const ShapeView& shape, const std::uint8_t* dead,
                            t.xx.stride == 3 && t.xy.stride == 3 && t.yy.stride == 3 &&
                            t.xy.f64 == t.xx.f64 + 1 && t.yy.f64 == t.xx.f64 + 2;
   tensors_ = interleaved ? reinterpret_cast<const Tensor*>(t.xx.f64) : nullptr;
+  auto once = [](const GridValues& g) { return g.dec == nullptr && g.stride == 0; };
+  uniform_dir_ = once(t.xx) && once(t.xy) && once(t.yy);
   dead_ = dead;
   barriers_ = barriers != nullptr && !barriers->empty() ? barriers : nullptr;
   x0_ = shape.bbox.x0;
@@ -129,6 +131,16 @@ bool FieldSampler::stencil(Vec2 p, Stencil& st) const {
 }
 
 bool FieldSampler::direction(const Stencil& st, Vec2& dir) const {
+  if (uniform_dir_) {  // one tensor for the whole grid (a job): what the uniform case gives
+    if (!cached_) {
+      cached_tensor_ = dir_[0];
+      cached_dir_valid_ =
+          tensor_direction(cached_tensor_.xx, cached_tensor_.xy, cached_tensor_.yy, cached_dir_);
+      cached_ = true;
+    }
+    dir = cached_dir_;
+    return cached_dir_valid_;
+  }
   if (tensors_ != nullptr)
     return direction_with(st, dir, [&](int k) -> const Tensor& { return tensors_[st.idx[k]]; });
   // Coded grids (a job): each cell's tensor decoded once (a division per value for decimals).
@@ -181,6 +193,12 @@ FieldSample FieldSampler::blend(Vec2 p, bool scalars, bool dir) const {
       if (st.w[k] == 0) continue;
       s.width += st.w[k] * width_f64_[st.idx[k]];
       s.spacing += st.w[k] * spacing_f64_[st.idx[k]];
+    }
+  } else if (scalars && width_.dec == nullptr && spacing_.dec == nullptr) {
+    for (int k = 0; k < 4; ++k) {  // doubles with a stride (0: uniform, a job)
+      if (st.w[k] == 0) continue;
+      s.width += st.w[k] * width_.f64[st.idx[k] * width_.stride];
+      s.spacing += st.w[k] * spacing_.f64[st.idx[k] * spacing_.stride];
     }
   } else if (scalars) {
     for (int k = 0; k < 4; ++k) {

@@ -53,8 +53,9 @@ class FieldSampler {
   // coded forms' per-value decoding costs a tenth of the engine's time.
   const double* width_f64_ = nullptr;
   const double* spacing_f64_ = nullptr;
-  const Tensor* tensors_ =
-      nullptr;  // the three channels interleaved, as a HatchingShape holds them
+  // The three tensor channels interleaved, as a HatchingShape holds them (host).
+  const Tensor* tensors_ = nullptr;
+  bool uniform_dir_ = false;  // all three tensor channels stored once (a job)
   const std::uint8_t* dead_ = nullptr;
   const SegmentGrid* barriers_ = nullptr;
   double x0_ = 0, y0_ = 0, cw_ = 1, ch_ = 1, inv_cw_ = 1, inv_ch_ = 1;

@@ -63,12 +63,12 @@ void Engine::build_line_seeds() {
   const Vec2 centre{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
   const FieldSample s0 = sampler_.sample(centre);
   if (!s0.valid || !s0.dir_valid) return;
-  line_seeds_[line_seed_count_++] = centre;
+  if (line_seeds_.push_back(centre) != FixedStatus::ok) return;
   Vec2 pos[2] = {centre, centre};
   Vec2 normal[2] = {perp(s0.dir), perp(s0.dir) * -1.0};
   double spacing[2] = {s0.spacing, s0.spacing};
   bool alive[2] = {true, true};
-  while ((alive[0] || alive[1]) && line_seed_count_ + 1 < plan_.line_seed_capacity) {
+  while ((alive[0] || alive[1]) && line_seeds_.size() + 1 < line_seeds_.capacity()) {
     for (int side = 0; side < 2; ++side) {
       if (!alive[side]) continue;
       const Vec2 q = pos[side] + normal[side] * spacing[side];
@@ -84,7 +84,7 @@ void Engine::build_line_seeds() {
         normal[side] = n;
       }
       pos[side] = q;
-      line_seeds_[line_seed_count_++] = q;
+      line_seeds_.push_back(q);  // room for both sides was checked above
     }
   }
 }
@@ -104,7 +104,7 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
       return true;
     }
   }
-  if (line_seed_head_ < line_seed_count_) {
+  if (line_seed_head_ < line_seeds_.size()) {
     p = line_seeds_[line_seed_head_++];
     return true;
   }
