@@ -63,12 +63,12 @@ void Engine::build_line_seeds() {
   const Vec2 centre{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
   const FieldSample s0 = sampler_.sample(centre);
   if (!s0.valid || !s0.dir_valid) return;
-  line_seeds_[line_seed_count_++] = centre;
+  if (line_seeds_.push_back(centre) != FixedStatus::ok) return;
   Vec2 pos[2] = {centre, centre};
   Vec2 normal[2] = {perp(s0.dir), perp(s0.dir) * -1.0};
   double spacing[2] = {s0.spacing, s0.spacing};
   bool alive[2] = {true, true};
-  while ((alive[0] || alive[1]) && line_seed_count_ + 1 < plan_.line_seed_capacity) {
+  while ((alive[0] || alive[1]) && line_seeds_.size() + 1 < line_seeds_.capacity()) {
     for (int side = 0; side < 2; ++side) {
       if (!alive[side]) continue;
       const Vec2 q = pos[side] + normal[side] * spacing[side];
@@ -84,7 +84,7 @@ void Engine::build_line_seeds() {
         normal[side] = n;
       }
       pos[side] = q;
-      line_seeds_[line_seed_count_++] = q;
+      line_seeds_.push_back(q);  // room for both sides was checked above
     }
   }
 }
@@ -92,8 +92,8 @@ void Engine::build_line_seeds() {
 bool Engine::next_seed(Vec2& p, const Known*& data) {
   data = nullptr;
   if (options_.seeding == Seeding::neighbour) {
-    if (neighbour_head_ < neighbour_tail_) {
-      const Candidate c = neighbours_[neighbour_head_++];
+    Candidate c;
+    if (neighbours_.pop_front(c) == FixedStatus::ok) {
       p = {c.x, c.y};
       return true;
     }
@@ -104,7 +104,7 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
       return true;
     }
   }
-  if (line_seed_head_ < line_seed_count_) {
+  if (line_seed_head_ < line_seeds_.size()) {
     p = line_seeds_[line_seed_head_++];
     return true;
   }
@@ -120,7 +120,7 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
   return false;
 }
 
-EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
+void Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
   const std::size_t seed = plan_.line_capacity;
   const SegmentGrid* walls = barriers();
   auto push = [&](std::size_t i) {
@@ -138,18 +138,18 @@ EngineStatus Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
       const Vec2 c = p + n * (side * d);
       if (!shape_.bbox.contains(c) || !mask_.strictly_inside(c)) continue;
       if (walls != nullptr && walls->blocked(p, c)) continue;
-      if (neighbour_tail_ >= plan_.neighbour_capacity) return false;
-      neighbours_[neighbour_tail_++] = {static_cast<float>(c.x), static_cast<float>(c.y)};
+      // A full ring drops the candidate (counted): the grid seeds that follow the neighbour
+      // queue visit every gap it would have filled, so the cost is seeding order, not cover.
+      const Candidate cand{static_cast<float>(c.x), static_cast<float>(c.y)};
+      if (neighbours_.push_back(cand) != FixedStatus::ok) ++stats_.neighbours_dropped;
     }
-    return true;
   };
   // Outward from the seed, alternating ends, so the middle of the parent is used first.
   const std::size_t reach = std::max(seed - lo, hi - seed);
   for (std::size_t k = 0; k <= reach; ++k) {
-    if (seed + k <= hi && !push(seed + k)) return EngineStatus::too_many_seeds;
-    if (k > 0 && seed - k >= lo && !push(seed - k)) return EngineStatus::too_many_seeds;
+    if (seed + k <= hi) push(seed + k);
+    if (k > 0 && seed - k >= lo) push(seed - k);
   }
-  return EngineStatus::ok;
 }
 
 }  // namespace burin::engine
