@@ -3,6 +3,8 @@
 // grid and line seeding are measured and printed beside it (the paper's Section 8.2 artifacts).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "metrics.hpp"
@@ -76,9 +78,9 @@ namespace burin::test {
 namespace {
 
 // Issue 13: a 100 mm disc with a vortex field, spacing 2 mm (the field @anvaka/streamlines
-// reaches CV 0.002 on). With the default step (= spacing) the chords of tight circles sag
-// towards their centre and the spacing CV is 0.02; a step of half the spacing (--step 1) meets
-// the target of 0.01.
+// reaches CV 0.002 on). The midpoint rule alone spiralled the inner rings outwards (CV 0.021 at
+// the default step); curved steps now take RK4, and chords sagging more than 0.02 d_sep get
+// their arc's midpoint.
 HatchingShape vortex_disc(int res) {
   HatchingShape s = square_shape(100, res, 2.0, 0.4, 0);
   s.mask = {circle({50, 50}, 50, 256)};
@@ -96,12 +98,55 @@ Figures measure_vortex(double step) {
   return f;
 }
 
+TEST(VortexDisc, DefaultStepMeetsTheCvTarget) {
+  EXPECT_LE(measure_vortex(0).spacing.cv, 0.01);
+}
+
 TEST(VortexDisc, HalfSpacingStepMeetsTheCvTarget) {
   EXPECT_LE(measure_vortex(1.0).spacing.cv, 0.01);
 }
 
-TEST(VortexDisc, DefaultStepStaysWithinTheMeasuredCv) {
-  EXPECT_LE(measure_vortex(0).spacing.cv, 0.025);
+// The marks follow their circles: a segment's midpoint lies no further inside the circle
+// through its ends than the arc-point tolerance (0.02 d_sep) allows. Plain chords of 2 mm sag
+// 0.125 mm at r = 4 mm. Near the centre (turns over 60 degrees a step) no arc is guessed.
+TEST(VortexDisc, MarksFollowTheirArcs) {
+  const HatchingShape s = vortex_disc(50);
+  const EngineResult r = run_shape(s, Seeding::neighbour);
+  ASSERT_EQ(r.run.status, EngineStatus::ok);
+  const Vec2 c{50, 50};
+  double worst = 0;
+  std::size_t segments = 0;
+  for (const Mark& m : r.marks)
+    for (std::size_t i = 1; i < m.points.size(); ++i) {
+      const Vec2 a{m.points[i - 1].x, m.points[i - 1].y}, b{m.points[i].x, m.points[i].y};
+      const double ra = length(a - c), rb = length(b - c);
+      if (std::min(ra, rb) < 3) continue;
+      ++segments;
+      worst = std::max(worst, 0.5 * (ra + rb) - length((a + b) * 0.5 - c));
+    }
+  std::printf("vortex disc: %zu segments, largest sag %.4f mm\n", segments, worst);
+  EXPECT_GT(segments, 1000u);
+  // 0.04 mm tolerance plus what a segment of a traced (not exact) circle adds: RK4's radial
+  // error between neighbouring points and the grid's interpolation of the field.
+  EXPECT_LE(worst, 0.05);
+}
+
+// Straight marks get no arc points: in a parallel field every step but the ends is one step
+// long, exactly as traced.
+TEST(VortexDisc, ParallelFieldMarksKeepTheirTracedPoints) {
+  for (double angle : {30.0, 137.0}) {
+    const HatchingShape s = square_shape(100, 50, 2.0, 0.4, angle);
+    const EngineResult r = run_shape(s, Seeding::neighbour);
+    std::size_t interior = 0, off = 0;
+    for (const Mark& m : r.marks)
+      for (std::size_t i = 2; i + 1 < m.points.size(); ++i) {
+        const Vec2 a{m.points[i - 1].x, m.points[i - 1].y}, b{m.points[i].x, m.points[i].y};
+        ++interior;
+        if (std::fabs(length(b - a) - 2.0) > 1e-9) ++off;
+      }
+    EXPECT_GT(interior, 2000u) << angle;
+    EXPECT_EQ(off, 0u) << angle << " deg";
+  }
 }
 
 }  // namespace

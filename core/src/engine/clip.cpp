@@ -2,6 +2,10 @@
 // nested curves): a plotter has no stencil buffer. Each piece inside the mask goes out with
 // its cut points interpolated (position and width). The streamline buffer is reused: the
 // points just outside a piece are overwritten with the cut points for the call and restored.
+// Before that, curved steps get a point on their arc (below), in the same buffer.
+#include <algorithm>
+#include <cmath>
+
 #include "engine_internal.hpp"
 
 namespace burin::engine {
@@ -10,7 +14,73 @@ namespace {
 MarkPoint lerp(const MarkPoint& a, const MarkPoint& b, double t) {
   return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.width + (b.width - a.width) * t};
 }
+
+// A chord of length h across an arc of radius r lies h^2 / 8r inside it: 2.5 % of d_sep at
+// r = 10 mm with h = d_sep = 2 mm, and the next mark out is that much closer to this one's
+// chords than to its arc (vortex disc CV 0.007 -> 0.006). Steps sagging more than this fraction
+// of d_sep (0.04 mm at d_sep 2, a pen plotter's step or two) get their arc's midpoint; at 0.01
+// the A3 illustration grew by 31 % in points, at 0.02 by 2.6 %.
+constexpr double kSagTolerance = 0.02;
+// Beyond this turn per step (60 degrees) the field is not smooth there (a vortex centre, a
+// tensor field's sign flip) and an arc through the two tangents would be a guess.
+constexpr double kMaxTurnCos = 0.5;
 }  // namespace
+
+bool Engine::arc_point(std::size_t i, std::size_t j, MarkPoint& out) const {
+  // The cubic Hermite curve through both ends with the field's tangents (scaled by the chord),
+  // at its middle: (a + b) / 2 + h (t_a - t_b) / 8, which is the arc's midpoint to second
+  // order. Parallel fields give t_a == t_b exactly, so straight marks get nothing.
+  const MarkPoint& a = points_[i];
+  const MarkPoint& b = points_[j];
+  const Vec2 c{b.x - a.x, b.y - a.y};
+  const Vec2 ta = dot(dirs_[i], c) < 0 ? dirs_[i] * -1.0 : dirs_[i];
+  const Vec2 tb = dot(dirs_[j], c) < 0 ? dirs_[j] * -1.0 : dirs_[j];
+  if (dot(ta, tb) < kMaxTurnCos) return false;
+  const Vec2 bulge = (ta - tb) * (std::sqrt(dot(c, c)) / 8);
+  const double tol = kSagTolerance * std::min(spacing_[i], spacing_[j]);
+  if (dot(bulge, bulge) <= tol * tol) return false;
+  const Vec2 m = Vec2{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)} + bulge;
+  if (!shape_.bbox.contains(m)) return false;
+  const SegmentGrid* walls = barriers();
+  if (walls != nullptr && (walls->blocked({a.x, a.y}, m) || walls->blocked(m, {b.x, b.y})))
+    return false;
+  out = {m.x, m.y, 0.5 * (a.width + b.width)};
+  return true;
+}
+
+bool Engine::refine_arcs(std::size_t& lo, std::size_t& hi) {
+  // In place: the points move towards one end of the buffer while arc points are slotted in,
+  // the write position staying ahead of the read position, so nothing unread is overwritten.
+  // Directions and spacings stay in their original slots (read by the original index).
+  std::size_t extra = 0;
+  MarkPoint m;
+  for (std::size_t i = lo; i < hi; ++i) extra += arc_point(i, i + 1, m) ? 1 : 0;
+  if (extra == 0) return true;
+  const std::size_t top = 2 * plan_.line_capacity;
+  if (hi + extra <= top) {  // upwards from the top end: read hi..lo, write downwards
+    std::size_t w = hi + extra;
+    for (std::size_t i = hi; i > lo; --i) {
+      const MarkPoint b = points_[i];
+      const bool add = arc_point(i - 1, i, m);
+      points_[w--] = b;
+      if (add) points_[w--] = m;
+    }
+    hi += extra;
+    return true;  // w == lo: points_[lo] is where it was
+  }
+  if (lo >= extra) {  // downwards from the bottom end: read lo..hi, write upwards
+    std::size_t w = lo - extra;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const MarkPoint a = points_[i];
+      const bool add = arc_point(i, i + 1, m);
+      points_[w++] = a;
+      if (add) points_[w++] = m;
+    }
+    lo -= extra;
+    return true;  // w == hi
+  }
+  return false;
+}
 
 void Engine::emit_range(std::size_t first, std::size_t last) {
   if (last <= first) return;
@@ -30,6 +100,9 @@ void Engine::emit_range(std::size_t first, std::size_t last) {
 }
 
 EngineStatus Engine::emit(std::size_t lo, std::size_t hi) {
+  // A streamline filling more than two thirds of the buffer has no room for its arc points and
+  // goes out as traced (the buffer holds 8 (W + H) / step points a side: a spiral, not a mark).
+  refine_arcs(lo, hi);
   if (!options_.clip_to_mask || !mask_.has_mask()) {
     emit_range(lo, hi);
     return EngineStatus::ok;

@@ -80,11 +80,15 @@ class Engine {
   EngineStatus try_seed(Vec2 p, const Known* data);
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
   void add_secondary_candidates(Vec2 q, const Known& k);
+  // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
+  Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
   int self_gap(double spacing) const;
   // True if a recent rejection witness lies within `radius` of p, unhidden by barriers.
   bool witnessed(Vec2 p, double radius) const;
   // clip.cpp
-  EngineStatus emit(std::size_t lo, std::size_t hi);
+  EngineStatus emit(std::size_t lo, std::size_t hi);  // reorders points_ (arc points)
+  bool arc_point(std::size_t i, std::size_t j, MarkPoint& out) const;
+  bool refine_arcs(std::size_t& lo, std::size_t& hi);
   void emit_range(std::size_t first, std::size_t last);
 
   const SegmentGrid* barriers() const {

@@ -35,6 +35,11 @@ double span(Vec2 a, Vec2 b) {
 
 constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // queued at once; bounds the ring
 constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length test
+// The midpoint rule drifts outwards on a circle by h^4 / 16 r^3 a step: 0.2 mm a turn at
+// r = 4 mm with h = 2 mm, which spiralled the vortex disc's inner rings into their neighbours
+// (issue 13). Steps whose direction turns by more than this (radians, from p to the midpoint)
+// take the RK4 step instead; straighter steps keep the midpoint rule's exact result.
+constexpr double kCurvedStep = 0.01;
 }  // namespace
 
 bool Engine::witnessed(Vec2 p, double radius) const {
@@ -111,9 +116,9 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.streamlines;
   if (data != nullptr) ++stats_.secondary_streamlines;
   const std::size_t lo = seed - backward, hi = seed + forward;
-  st = emit(lo, hi);
-  if (st == EngineStatus::ok && options_.seeding == Seeding::neighbour)
-    st = push_neighbour_candidates(lo, hi);
+  // Candidates first: emitting moves the points to slot in arc points.
+  if (options_.seeding == Seeding::neighbour) st = push_neighbour_candidates(lo, hi);
+  if (st == EngineStatus::ok) st = emit(lo, hi);
   return st;
 }
 
@@ -137,6 +142,8 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
     if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
+    if (const Vec2 turn = dmid - dir; dot(turn, turn) > kCurvedStep * kCurvedStep)
+      q = rk4_step(p, dir, dmid, q);
     bool last = false;
     if (!box.contains(q)) {
       q = p + (q - p) * exit_param(p, q, box);
@@ -190,6 +197,23 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     dir = k.dir;
     d_prev = d;
   }
+}
+
+Vec2 Engine::rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const {
+  // Classic RK4 with k1, k2 the midpoint rule's samples. Its result is kept only where every
+  // sample is valid and in view of p (a barrier between would mix in the far side's field).
+  const double h = plan_.step;
+  const SegmentGrid* walls = barriers();
+  const Vec2 p3 = p + k2 * (0.5 * h);
+  const FieldSample s3 = sampler_.sample_direction(p3);
+  if (!s3.valid || !s3.dir_valid) return q_mid;
+  const Vec2 k3 = aligned(s3.dir, k2);
+  const Vec2 p4 = p + k3 * h;
+  const FieldSample s4 = sampler_.sample_direction(p4);
+  if (!s4.valid || !s4.dir_valid) return q_mid;
+  const Vec2 k4 = aligned(s4.dir, k3);
+  if (walls != nullptr && (walls->blocked(p, p3) || walls->blocked(p, p4))) return q_mid;
+  return p + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6);
 }
 
 void Engine::add_secondary_candidates(Vec2 q, const Known& k) {
