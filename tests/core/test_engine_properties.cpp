@@ -145,6 +145,7 @@ double area(const std::vector<Polyline>& mask) {  // even-odd: holes nested once
 struct Case {
   HatchingShape shape;
   Seeding seeding = Seeding::neighbour;
+  bool curved = false;  // vortex or saddle field
   std::string what;
 };
 
@@ -215,9 +216,11 @@ Case make_case(std::uint64_t seed) {
     what << "constant " << a << " deg";
   } else if (field == 1) {
     set_directions(s, [&](Vec2 p) { return tensor_vec({-(p.y - fc.y), p.x - fc.x + 1e-9}); });
+    k.curved = true;
     what << "vortex at (" << fc.x << ", " << fc.y << ")";
   } else {  // a saddle: the tensor's eigenvector flips sign across the axes
     set_directions(s, [&](Vec2 p) { return tensor_vec({p.x - fc.x + 1e-9, -(p.y - fc.y)}); });
+    k.curved = true;
     what << "saddle tensor at (" << fc.x << ", " << fc.y << ")";
   }
   k.seeding = std::array<Seeding, 3>{Seeding::neighbour, Seeding::grid,
@@ -280,12 +283,13 @@ Measured measure(const Case& k, const std::vector<Mark>& marks) {
   return m;
 }
 
-// Grid seeding at 45 degrees leaves every other lattice diagonal empty (the paper's 8.2
-// artifact, docs/engine.md): lines 2^0.5 spacings apart, so its ink floor is 1/2^0.5 of the
-// default's. Line seeding falls back to the grid wherever its line does not reach (a hole at
-// the bbox centre, a vortex), and inherits that floor.
+// Grid seeds snap to d_sep from the streamlines already placed (docs/engine.md), so grid and
+// line seeding fill parallel fields like neighbour seeding (grid at 45 degrees drew every other
+// lattice diagonal before: ink 0.65). Where streamlines curve and diverge, a grid seed can only
+// align to its nearest streamline, and gaps between 1 and 2 d_sep remain where two groups
+// meet: 4 of 2400 cases lie between 0.87 and 0.9 with grid or line seeding there.
 double ink_floor(const Case& k) {
-  return k.seeding == Seeding::neighbour ? 0.9 : 0.9 / std::numbers::sqrt2;
+  return k.seeding == Seeding::neighbour || !k.curved ? 0.9 : 0.85;
 }
 // An epidemic: more than a third of the marks, and more than four, shorter than 3 spacings (the
 // issue's diamond had 49 % of 49). A few stubs are normal where a small mask's corner, a hole or
@@ -299,7 +303,8 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
   const char* one = std::getenv("BURIN_PROPERTY_SEED");
   const char* count = std::getenv("BURIN_PROPERTY_CASES");
   const int cases = one != nullptr ? 1 : count != nullptr ? std::atoi(count) : kDefaultCases;
-  double min_ink[3] = {1e300, 1e300, 1e300}, max_stubs = 0;
+  double min_ink[3] = {1e300, 1e300, 1e300}, min_straight_ink[3] = {1e300, 1e300, 1e300};
+  double max_stubs = 0;
   std::size_t outside = 0;
   int failures = 0;
   for (int i = 0; i < cases && failures < 10; ++i) {
@@ -310,6 +315,9 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
     const Measured m = measure(k, r.marks);
     double& least = min_ink[std::size_t(k.seeding)];
     least = std::min(least, m.ink);
+    if (!k.curved)
+      min_straight_ink[std::size_t(k.seeding)] =
+          std::min(min_straight_ink[std::size_t(k.seeding)], m.ink);
     outside += m.outside;
     max_stubs = std::max(max_stubs, m.stubs);
     const bool bad = m.outside > 0 || m.ink < ink_floor(k) || stub_epidemic(m);
@@ -318,11 +326,16 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
                       << " points outside, first (" << m.worst.x << ", " << m.worst.y << "); ink "
                       << m.ink << "; stubs " << m.stubs << " of " << r.marks.size() << " marks";
   }
+  auto ink = [](const double* v) {
+    char text[80];
+    std::snprintf(text, sizeof text, "grid %.3f line %.3f neighbour %.3f",
+                  v[std::size_t(Seeding::grid)], v[std::size_t(Seeding::line)],
+                  v[std::size_t(Seeding::neighbour)]);
+    return std::string(text);
+  };
   std::printf(
-      "%d cases: %zu points outside; min ink grid %.3f line %.3f neighbour %.3f; max stub "
-      "fraction %.3f\n",
-      cases, outside, min_ink[std::size_t(Seeding::grid)], min_ink[std::size_t(Seeding::line)],
-      min_ink[std::size_t(Seeding::neighbour)], max_stubs);
+      "%d cases: %zu points outside; min ink %s; constant fields %s; max stub fraction %.3f\n",
+      cases, outside, ink(min_ink).c_str(), ink(min_straight_ink).c_str(), max_stubs);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Acceptance of issue 2 on a constant-field square (spacing 2 mm, several angles): the default
-// (neighbour) seeding must give spacing ratio mean in [0.97, 1.05], CV <= 0.05, cavities <= 1%.
-// grid and line seeding are measured and printed beside it (the paper's Section 8.2 artifacts).
+// Acceptance of issue 2 on a constant-field square (spacing 2 mm, several angles): every seeding
+// must give spacing ratio mean in [0.97, 1.05], CV <= 0.05, cavities <= 1% (grid and line since
+// issue 13; before, they showed the paper's Section 8.2 artifacts).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,16 +56,19 @@ TEST_P(ConstantSquare, NeighbourSeedingMeetsTheSpacingTargets) {
   EXPECT_LE(f.cavities, 0.01);
 }
 
-TEST_P(ConstantSquare, GridAndLineSeedingAreMeasured) {
+// Grid seeds snap to d_sep from the streamlines already placed, so grid and line seeding meet
+// the same targets (grid at 45 degrees used to draw every other lattice diagonal: mean 1.414).
+TEST_P(ConstantSquare, GridAndLineSeedingMeetTheSpacingTargets) {
   const double angle = GetParam();
   const HatchingShape s = square_shape(100, 50, 2.0, 0.4, angle);
   for (Seeding seeding : {Seeding::grid, Seeding::line}) {
     const Figures f = measure(s, seeding);
     print("square", angle, seeding, f);
-    // Not held to the target (the paper's own artifacts), but the pattern must still be a
-    // hatching: no mark closer than d_test on average, nothing left mostly empty.
-    EXPECT_GT(f.spacing.mean, 0.75);
-    EXPECT_LT(f.cavities, 0.05);
+    EXPECT_GT(f.spacing.samples, 1000u);
+    EXPECT_GE(f.spacing.mean, 0.97) << name(seeding);
+    EXPECT_LE(f.spacing.mean, 1.05) << name(seeding);
+    EXPECT_LE(f.spacing.cv, 0.05) << name(seeding);
+    EXPECT_LE(f.cavities, 0.01) << name(seeding);
   }
 }
 

@@ -83,6 +83,11 @@ class Engine {
   // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
   Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
   int self_gap(double spacing) const;
+  // Moves a grid seed (and its data) to exactly d_sep from the nearest streamline within
+  // 2 d_sep; false, and both unchanged, where the moved seed would not pass.
+  bool snap(Vec2& p, Known& k) const;
+  // p moved along the normal of dir to dsep from the line through w; false if not usable.
+  bool across(Vec2 p, Vec2 w, Vec2 dir, double dsep, Vec2& q) const;
   // True if a recent rejection witness lies within `radius` of p, unhidden by barriers.
   bool witnessed(Vec2 p, double radius) const;
   // clip.cpp
@@ -125,6 +130,7 @@ class Engine {
   SecondarySeed popped_secondary_{};
   GridSeeds grid_seeds_;
   bool centre_tried_ = false;
+  bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
   // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
   // points newer than a rejection are ever rolled back).
   static constexpr std::size_t kWitnesses = 4;

@@ -91,6 +91,7 @@ void Engine::build_line_seeds() {
 
 bool Engine::next_seed(Vec2& p, const Known*& data) {
   data = nullptr;
+  snap_seed_ = false;
   if (options_.seeding == Seeding::neighbour) {
     if (neighbour_head_ < neighbour_tail_) {
       const Candidate c = neighbours_[neighbour_head_++];
@@ -108,7 +109,10 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
     p = line_seeds_[line_seed_head_++];
     return true;
   }
-  if (grid_seeds_.next(p)) return true;
+  if (grid_seeds_.next(p)) {
+    snap_seed_ = options_.seeding != Seeding::neighbour;
+    return true;
+  }
   if (secondary_head_ < secondary_tail_) {
     // A ring: the slot may be refilled while this seed grows, so it is copied out.
     popped_secondary_ = secondary_[secondary_head_++ % plan_.secondary_capacity];

@@ -40,6 +40,8 @@ constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length t
 // (issue 13). Steps whose direction turns by more than this (radians, from p to the midpoint)
 // take the RK4 step instead; straighter steps keep the midpoint rule's exact result.
 constexpr double kCurvedStep = 0.01;
+constexpr double kSnapReach = 8;  // d_sep: how far a grid seed looks for a streamline to align to
+constexpr int kSlideSteps = 4;    // tries of half d_sep each way along the field
 }  // namespace
 
 bool Engine::witnessed(Vec2 p, double radius) const {
@@ -64,6 +66,51 @@ int Engine::self_gap(double spacing) const {
   return static_cast<int>(std::ceil(3 * spacing / plan_.step)) + 2;
 }
 
+// Grid vertices sit at lattice offsets from the streamlines already placed, not at d_sep: at
+// 45 degrees with vertex spacing d_sep they are d_sep / 2^0.5 apart across the field, every
+// other one is rejected and the marks end up 2^0.5 d_sep apart (ink 0.71; paper 8.2). So grid
+// seeds of grid and line seeding move along the field's normal to a whole multiple of d_sep
+// from the line through a streamline point w: a rejected seed to d_sep away from the point
+// that rejected it, a passing one to the multiple nearest its distance from the nearest point
+// within 8 d_sep (only d_sep itself, within 2 d_sep, where the spacing varies). Aligning to
+// the next streamline alone left the gaps of 2 to 2.7 d_sep between streamlines of the
+// coarse levels (5.66 mm apart at 45 degrees) empty. False where w lies ahead or behind (a
+// tip), or where no position near the moved one along the field is inside the mask.
+bool Engine::across(Vec2 p, Vec2 w, Vec2 dir, double dsep, Vec2& q) const {
+  Vec2 n = perp(dir);
+  double s = dot(p - w, n);
+  if (s < 0) {
+    n = n * -1.0;
+    s = -s;
+  }
+  if (s < 0.5 * dsep) return false;
+  const Vec2 moved = p + n * (std::max(1.0, std::round(s / dsep)) * dsep - s);
+  // Moved out of the mask (p was near its edge): the same streamline starts a little further
+  // along the field, towards the inside.
+  for (int k = 0; k < 2 * kSlideSteps + 1; ++k) {
+    const double along = (k % 2 == 0 ? 1 : -1) * ((k + 1) / 2) * (0.5 * dsep);
+    q = moved + dir * along;
+    if (shape_.bbox.contains(q) && mask_.strictly_inside(q) &&
+        (barriers() == nullptr || !barriers()->blocked(p, q)))
+      return true;
+  }
+  return false;
+}
+
+bool Engine::snap(Vec2& p, Known& k) const {
+  Vec2 w, q;
+  // Multiples of d_sep mean nothing where the spacing varies: there only the next streamline.
+  const double reach = (plan_.constant_spacing ? kSnapReach : 2.0) * k.spacing;
+  const double d = occupancy_.distance(p, 0, reach, -1, 0, 0, barriers(), &w);
+  if (d >= reach || !across(p, w, k.dir, k.spacing, q)) return false;
+  const FieldSample f = sampler_.sample(q);
+  if (!f.valid || !f.dir_valid) return false;
+  if (!occupancy_.at_least(q, (1 - kEpsilon) * f.spacing, barriers())) return false;
+  p = q;
+  k = {f.width, f.spacing, f.dir};
+  return true;
+}
+
 EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.seeds_tried;
   // Cheap rejection first: a seed too close for the smallest spacing is too close for its own.
@@ -76,7 +123,12 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
     Vec2 w;
     if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
       witness_[witness_next_++ % kWitnesses] = w;
-      return EngineStatus::ok;
+      if (!snap_seed_) return EngineStatus::ok;
+      snap_seed_ = false;  // one move per grid seed
+      const FieldSample f = sampler_.sample(p);
+      Vec2 q;
+      if (!f.valid || !f.dir_valid || !across(p, w, f.dir, f.spacing, q)) return EngineStatus::ok;
+      return try_seed(q, nullptr);
     }
   }
   Known k;
@@ -92,6 +144,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   const double sep = (1 - kEpsilon) * k.spacing;
   if ((data != nullptr || sep != min_sep) && !occupancy_.at_least(p, sep, barriers()))
     return EngineStatus::ok;
+  if (snap_seed_) snap(p, k);
 
   const std::int32_t line = next_line_++;
   const std::size_t occupancy_mark = occupancy_.size();
