@@ -15,3 +15,5 @@ inkscape_save() {  # SOURCE OUT [ACTIONS]: Inkscape applies ACTIONS, then saves 
 inkscape_save sources/torso.svg torso.svg "select-by-id:mask-outer,ellipse900;object-to-path"
 inkscape_save sources/letter-px.svg letter-px.svg "select-by-id:mask1;object-to-path"
 inkscape_save sources/bad-unmarked.svg bad-unmarked.svg
+inkscape_save sources/ellipse-a3.svg ellipse-a3.svg \
+  "select-by-id:mask-wide,mask-shifted,mask-tall;object-to-path"
