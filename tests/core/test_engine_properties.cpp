@@ -400,58 +400,76 @@ namespace burin::test {
 namespace {
 
 // The issue's A3 ellipse: ellipses on an A3 sheet as Inkscape 1.2.2 writes them
-// (tests/data/inkscape/ellipse-a3.svg: three converted to four-arc paths, one an <ellipse>
+// (tests/data/inkscape/ellipse-a3.svg: five converted to four-arc paths, one an <ellipse>
 // element; one layer translated, so Inkscape rounds its coordinates to 141.39999 and the like),
-// with the field along the long axis. The bbox is the drawing's, so the extreme vertices lie on
-// it, and neighbour seeding starts at the bbox centre, on the axis: the axis mark runs exactly
-// through both extreme vertices (it used to be reported running 2 mm past one, to the bbox).
+// with the field along the long axis. With the drawing's bbox the extreme vertices lie on it,
+// and neighbour seeding starts at the bbox centre, on the axis: the axis mark runs exactly
+// through both extreme vertices. With the sheet as bbox, "offset" and "narrow" reproduce the
+// issue on the engine before the one-rule inside test (commit 8d1da42): a mark at y = 148.5
+// ran from their vertex at (417, 149) on to the sheet's edge, 3 mm outside.
+struct EllipseRun {
+  Measured m;
+  double axis_lo = 1e300, axis_hi = -1e300;  // extent of the mark on the axis, mm
+};
+
+EllipseRun hatch_ellipse(const Scene& scene, std::size_t i, Seeding seeding,
+                         const std::vector<Mark>& marks) {
+  Case k;
+  k.shape = scene.shapes[i];
+  k.seeding = seeding;
+  const BBox& b = k.shape.bbox;
+  const bool vertical = b.height() > b.width();
+  const Vec2 c{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
+  EllipseRun run;
+  std::vector<Mark> mine;
+  for (const Mark& m : marks) {
+    if (m.shape_index != int(i)) continue;
+    mine.push_back(m);
+    bool on_axis = true;
+    for (const MarkPoint& p : m.points)
+      on_axis = on_axis && std::fabs(vertical ? p.x - c.x : p.y - c.y) < 1e-3;
+    for (const MarkPoint& p : m.points) {
+      if (!on_axis) break;
+      run.axis_lo = std::min(run.axis_lo, vertical ? p.y : p.x);
+      run.axis_hi = std::max(run.axis_hi, vertical ? p.y : p.x);
+    }
+  }
+  run.m = measure(k, mine);
+  std::printf(
+      "ellipse %-8s seeding %d: bbox %.5f %.5f %.5f %.5f, %zu marks, %zu outside, ink %.3f\n",
+      k.shape.name.c_str(), int(seeding), b.x0, b.y0, b.x1, b.y1, mine.size(), run.m.outside,
+      run.m.ink);
+  EXPECT_EQ(run.m.outside, 0u) << k.shape.name << " seeding " << int(seeding) << ": first ("
+                               << run.m.worst.x << ", " << run.m.worst.y << ")";
+  EXPECT_GE(run.m.ink, 0.9) << k.shape.name << " seeding " << int(seeding);
+  EXPECT_FALSE(stub_epidemic(run.m)) << k.shape.name << " seeding " << int(seeding);
+  return run;
+}
+
 TEST(EngineProperties, InkscapeEllipsesOnA3KeepTheAxisMarkInside) {
-  const Scene scene =
+  Scene scene =
       import_svg_scene(std::string(BURIN_SOURCE_DIR) + "/tests/data/inkscape/ellipse-a3.svg");
-  ASSERT_EQ(scene.shapes.size(), 4u);
-  for (Seeding seeding : {Seeding::neighbour, Seeding::grid, Seeding::line}) {
-    HatchOptions o;
-    o.seeding = seeding;
-    const std::vector<Mark> marks = hatch_scene(scene, o);
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-      Case k;
-      k.shape = scene.shapes[i];
-      k.seeding = seeding;
-      const BBox& b = k.shape.bbox;
-      const bool vertical = b.height() > b.width();
-      const Vec2 c{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
-      std::vector<Mark> mine;
-      double axis_lo = 1e300, axis_hi = -1e300;  // extent of the mark on the axis, mm
-      for (const Mark& m : marks) {
-        if (m.shape_index != int(i)) continue;
-        mine.push_back(m);
-        bool on_axis = true;
-        for (const MarkPoint& p : m.points)
-          on_axis = on_axis && std::fabs(vertical ? p.x - c.x : p.y - c.y) < 1e-3;
-        if (!on_axis) continue;
-        for (const MarkPoint& p : m.points) {
-          axis_lo = std::min(axis_lo, vertical ? p.y : p.x);
-          axis_hi = std::max(axis_hi, vertical ? p.y : p.x);
-        }
+  ASSERT_EQ(scene.shapes.size(), 6u);
+  for (bool sheet : {false, true}) {
+    if (sheet)  // constant fields: a larger bbox only stretches their cells
+      for (HatchingShape& s : scene.shapes) s.bbox = {0, 0, 420, 297};
+    for (Seeding seeding : {Seeding::neighbour, Seeding::grid, Seeding::line}) {
+      HatchOptions o;
+      o.seeding = seeding;
+      const std::vector<Mark> marks = hatch_scene(scene, o);
+      for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const EllipseRun run = hatch_ellipse(scene, i, seeding, marks);
+        if (sheet || seeding != Seeding::neighbour) continue;
+        // The axis mark spans the ellipse from vertex to vertex (within a step of each: its tip
+        // may stop short where the boundary closes in); the exact test keeps it from running
+        // past them.
+        const BBox& b = scene.shapes[i].bbox;
+        const bool vertical = b.height() > b.width();
+        const double step = scene.shapes[i].spacing.values[0];
+        std::printf("  axis mark %.5f .. %.5f\n", run.axis_lo, run.axis_hi);
+        EXPECT_LE(run.axis_lo, (vertical ? b.y0 : b.x0) + step) << scene.shapes[i].name;
+        EXPECT_GE(run.axis_hi, (vertical ? b.y1 : b.x1) - step) << scene.shapes[i].name;
       }
-      const Measured m = measure(k, mine);
-      std::printf(
-          "ellipse %-8s seeding %d: bbox %.5f %.5f %.5f %.5f, %zu marks, %zu outside, ink %.3f, "
-          "axis mark %.5f .. %.5f\n",
-          k.shape.name.c_str(), int(seeding), b.x0, b.y0, b.x1, b.y1, mine.size(), m.outside, m.ink,
-          axis_lo, axis_hi);
-      EXPECT_EQ(m.outside, 0u) << k.shape.name << " seeding " << int(seeding) << ": first ("
-                               << m.worst.x << ", " << m.worst.y << ")";
-      EXPECT_GE(m.ink, 0.9) << k.shape.name << " seeding " << int(seeding);
-      EXPECT_FALSE(stub_epidemic(m)) << k.shape.name << " seeding " << int(seeding);
-      if (seeding != Seeding::neighbour) continue;
-      // The axis mark spans the ellipse from vertex to vertex (within a step of each: its tip
-      // may stop short where the boundary closes in), and the exact test above keeps it from
-      // running past them.
-      const double lo = vertical ? b.y0 : b.x0, hi = vertical ? b.y1 : b.x1;
-      const double step = k.shape.spacing.values[0];
-      EXPECT_LE(axis_lo, lo + step) << k.shape.name;
-      EXPECT_GE(axis_hi, hi - step) << k.shape.name;
     }
   }
 }

@@ -52,6 +52,9 @@ bool Engine::refine_arcs(std::size_t& lo, std::size_t& hi) {
   // In place: the points move towards one end of the buffer while arc points are slotted in,
   // the write position staying ahead of the read position, so nothing unread is overwritten.
   // Directions and spacings stay in their original slots (read by the original index).
+  // Only a streamline with curved steps (RK4 taken) can have sagging chords: a straight one
+  // turns less than 0.02 rad a step, a sag of h / 400.
+  if (!curved_) return true;
   std::size_t extra = 0;
   MarkPoint m;
   for (std::size_t i = lo; i < hi; ++i) extra += arc_point(i, i + 1, m) ? 1 : 0;

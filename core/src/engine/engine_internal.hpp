@@ -131,6 +131,7 @@ class Engine {
   GridSeeds grid_seeds_;
   bool centre_tried_ = false;
   bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
+  bool curved_ = false;     // the streamline in progress took an RK4 step
   // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
   // points newer than a rejection are ever rolled back).
   static constexpr std::size_t kWitnesses = 4;

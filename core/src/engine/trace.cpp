@@ -41,7 +41,8 @@ constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length t
 // take the RK4 step instead; straighter steps keep the midpoint rule's exact result.
 constexpr double kCurvedStep = 0.01;
 constexpr double kSnapReach = 8;  // d_sep: how far a grid seed looks for a streamline to align to
-constexpr int kSlideSteps = 4;    // tries of half d_sep each way along the field
+constexpr double kFineLattice = 0.25;  // d_sep
+constexpr int kSlideSteps = 4;         // tries of half d_sep each way along the field
 }  // namespace
 
 bool Engine::witnessed(Vec2 p, double radius) const {
@@ -123,11 +124,17 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
     Vec2 w;
     if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
       witness_[witness_next_++ % kWitnesses] = w;
-      if (!snap_seed_) return EngineStatus::ok;
+      // A lattice finer than a quarter of d_sep has a passing seed in every gap that can take
+      // a streamline (the passing ones are aligned below): no need to move rejected ones.
+      if (!snap_seed_ || plan_.step < kFineLattice * plan_.min_spacing) return EngineStatus::ok;
       snap_seed_ = false;  // one move per grid seed
-      const FieldSample f = sampler_.sample(p);
+      // The direction only, where the spacing is one number (a third of the grid mode's time
+      // went to sampling these seeds in full).
+      const FieldSample f =
+          plan_.constant_spacing ? sampler_.sample_direction(p) : sampler_.sample(p);
+      const double dsep = plan_.constant_spacing ? plan_.min_spacing : f.spacing;
       Vec2 q;
-      if (!f.valid || !f.dir_valid || !across(p, w, f.dir, f.spacing, q)) return EngineStatus::ok;
+      if (!f.valid || !f.dir_valid || !across(p, w, f.dir, dsep, q)) return EngineStatus::ok;
       return try_seed(q, nullptr);
     }
   }
@@ -155,6 +162,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   dirs_[seed] = k.dir;
   if (!occupancy_.insert(p, line, 0)) return EngineStatus::too_many_points;
   std::size_t forward = 0, backward = 0;
+  curved_ = false;
   EngineStatus st = trace(+1, k, line, forward);
   if (st == EngineStatus::ok) st = trace(-1, k, line, backward);
   if (st != EngineStatus::ok) return st;
@@ -195,8 +203,10 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
     if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
-    if (const Vec2 turn = dmid - dir; dot(turn, turn) > kCurvedStep * kCurvedStep)
+    if (const Vec2 turn = dmid - dir; dot(turn, turn) > kCurvedStep * kCurvedStep) {
       q = rk4_step(p, dir, dmid, q);
+      curved_ = true;
+    }
     bool last = false;
     if (!box.contains(q)) {
       q = p + (q - p) * exit_param(p, q, box);

@@ -16,4 +16,4 @@ inkscape_save sources/torso.svg torso.svg "select-by-id:mask-outer,ellipse900;ob
 inkscape_save sources/letter-px.svg letter-px.svg "select-by-id:mask1;object-to-path"
 inkscape_save sources/bad-unmarked.svg bad-unmarked.svg
 inkscape_save sources/ellipse-a3.svg ellipse-a3.svg \
-  "select-by-id:mask-wide,mask-shifted,mask-tall;object-to-path"
+  "select-by-id:mask-wide,mask-shifted,mask-tall,mask-offset,mask-narrow;object-to-path"
