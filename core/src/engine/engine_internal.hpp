@@ -83,8 +83,8 @@ class Engine {
   // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
   Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
   int self_gap(double spacing) const;
-  // Moves a grid seed (and its data) to exactly d_sep from the nearest streamline within
-  // 2 d_sep; false, and both unchanged, where the moved seed would not pass.
+  // Moves a passing grid seed (and its data) to a whole multiple of d_sep from the nearest
+  // streamline within reach (trace.cpp); false, both unchanged, where that would not pass.
   bool snap(Vec2& p, Known& k) const;
   // p moved along the normal of dir to dsep from the line through w; false if not usable.
   bool across(Vec2 p, Vec2 w, Vec2 dir, double dsep, Vec2& q) const;

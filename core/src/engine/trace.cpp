@@ -41,7 +41,7 @@ constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length t
 // take the RK4 step instead; straighter steps keep the midpoint rule's exact result.
 constexpr double kCurvedStep = 0.01;
 constexpr double kSnapReach = 8;  // d_sep: how far a grid seed looks for a streamline to align to
-constexpr double kFineLattice = 0.25;  // d_sep
+constexpr double kFineLattice = 0.25;  // d_sep: below this step rejected grid seeds stay put
 constexpr int kSlideSteps = 4;         // tries of half d_sep each way along the field
 }  // namespace
 
