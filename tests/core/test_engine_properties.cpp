@@ -446,6 +446,14 @@ EllipseRun hatch_ellipse(const Scene& scene, std::size_t i, Seeding seeding,
   return run;
 }
 
+// The exact judge over some 25,000 points per run is most of the time: 71 s under the
+// sanitizers with all three seedings, so there only the default.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
+constexpr Seeding kEllipseSeedings[] = {Seeding::neighbour};
+#else
+constexpr Seeding kEllipseSeedings[] = {Seeding::neighbour, Seeding::grid, Seeding::line};
+#endif
+
 TEST(EngineProperties, InkscapeEllipsesOnA3KeepTheAxisMarkInside) {
   Scene scene =
       import_svg_scene(std::string(BURIN_SOURCE_DIR) + "/tests/data/inkscape/ellipse-a3.svg");
@@ -453,7 +461,7 @@ TEST(EngineProperties, InkscapeEllipsesOnA3KeepTheAxisMarkInside) {
   for (bool sheet : {false, true}) {
     if (sheet)  // constant fields: a larger bbox only stretches their cells
       for (HatchingShape& s : scene.shapes) s.bbox = {0, 0, 420, 297};
-    for (Seeding seeding : {Seeding::neighbour, Seeding::grid, Seeding::line}) {
+    for (Seeding seeding : kEllipseSeedings) {
       HatchOptions o;
       o.seeding = seeding;
       const std::vector<Mark> marks = hatch_scene(scene, o);
