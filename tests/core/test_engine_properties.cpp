@@ -145,6 +145,7 @@ double area(const std::vector<Polyline>& mask) {  // even-odd: holes nested once
 struct Case {
   HatchingShape shape;
   Seeding seeding = Seeding::neighbour;
+  bool curved = false;  // vortex or saddle field
   std::string what;
 };
 
@@ -215,9 +216,11 @@ Case make_case(std::uint64_t seed) {
     what << "constant " << a << " deg";
   } else if (field == 1) {
     set_directions(s, [&](Vec2 p) { return tensor_vec({-(p.y - fc.y), p.x - fc.x + 1e-9}); });
+    k.curved = true;
     what << "vortex at (" << fc.x << ", " << fc.y << ")";
   } else {  // a saddle: the tensor's eigenvector flips sign across the axes
     set_directions(s, [&](Vec2 p) { return tensor_vec({p.x - fc.x + 1e-9, -(p.y - fc.y)}); });
+    k.curved = true;
     what << "saddle tensor at (" << fc.x << ", " << fc.y << ")";
   }
   k.seeding = std::array<Seeding, 3>{Seeding::neighbour, Seeding::grid,
@@ -280,12 +283,13 @@ Measured measure(const Case& k, const std::vector<Mark>& marks) {
   return m;
 }
 
-// Grid seeding at 45 degrees leaves every other lattice diagonal empty (the paper's 8.2
-// artifact, docs/engine.md): lines 2^0.5 spacings apart, so its ink floor is 1/2^0.5 of the
-// default's. Line seeding falls back to the grid wherever its line does not reach (a hole at
-// the bbox centre, a vortex), and inherits that floor.
+// Grid seeds snap to d_sep from the streamlines already placed (docs/engine.md), so grid and
+// line seeding fill parallel fields like neighbour seeding (grid at 45 degrees drew every other
+// lattice diagonal before: ink 0.65). Where streamlines curve and diverge, a grid seed can only
+// align to its nearest streamline, and gaps between 1 and 2 d_sep remain where two groups
+// meet: 4 of 2400 cases lie between 0.87 and 0.9 with grid or line seeding there.
 double ink_floor(const Case& k) {
-  return k.seeding == Seeding::neighbour ? 0.9 : 0.9 / std::numbers::sqrt2;
+  return k.seeding == Seeding::neighbour || !k.curved ? 0.9 : 0.85;
 }
 // An epidemic: more than a third of the marks, and more than four, shorter than 3 spacings (the
 // issue's diamond had 49 % of 49). A few stubs are normal where a small mask's corner, a hole or
@@ -299,7 +303,8 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
   const char* one = std::getenv("BURIN_PROPERTY_SEED");
   const char* count = std::getenv("BURIN_PROPERTY_CASES");
   const int cases = one != nullptr ? 1 : count != nullptr ? std::atoi(count) : kDefaultCases;
-  double min_ink[3] = {1e300, 1e300, 1e300}, max_stubs = 0;
+  double min_ink[3] = {1e300, 1e300, 1e300}, min_straight_ink[3] = {1e300, 1e300, 1e300};
+  double max_stubs = 0;
   std::size_t outside = 0;
   int failures = 0;
   for (int i = 0; i < cases && failures < 10; ++i) {
@@ -310,6 +315,9 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
     const Measured m = measure(k, r.marks);
     double& least = min_ink[std::size_t(k.seeding)];
     least = std::min(least, m.ink);
+    if (!k.curved)
+      min_straight_ink[std::size_t(k.seeding)] =
+          std::min(min_straight_ink[std::size_t(k.seeding)], m.ink);
     outside += m.outside;
     max_stubs = std::max(max_stubs, m.stubs);
     const bool bad = m.outside > 0 || m.ink < ink_floor(k) || stub_epidemic(m);
@@ -318,11 +326,16 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
                       << " points outside, first (" << m.worst.x << ", " << m.worst.y << "); ink "
                       << m.ink << "; stubs " << m.stubs << " of " << r.marks.size() << " marks";
   }
+  auto ink = [](const double* v) {
+    char text[80];
+    std::snprintf(text, sizeof text, "grid %.3f line %.3f neighbour %.3f",
+                  v[std::size_t(Seeding::grid)], v[std::size_t(Seeding::line)],
+                  v[std::size_t(Seeding::neighbour)]);
+    return std::string(text);
+  };
   std::printf(
-      "%d cases: %zu points outside; min ink grid %.3f line %.3f neighbour %.3f; max stub "
-      "fraction %.3f\n",
-      cases, outside, min_ink[std::size_t(Seeding::grid)], min_ink[std::size_t(Seeding::line)],
-      min_ink[std::size_t(Seeding::neighbour)], max_stubs);
+      "%d cases: %zu points outside; min ink %s; constant fields %s; max stub fraction %.3f\n",
+      cases, outside, ink(min_ink).c_str(), ink(min_straight_ink).c_str(), max_stubs);
 }
 
 }  // namespace
@@ -375,6 +388,95 @@ TEST(EngineProperties, ShippedScenesKeepInkInsideByTheExactTest) {
         EXPECT_EQ(m.outside, 0u) << entry.path().filename() << " shape " << scene.shapes[i].name
                                  << " seeding " << int(seeding) << ": first (" << m.worst.x << ", "
                                  << m.worst.y << ")";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace burin::test
+
+namespace burin::test {
+namespace {
+
+// The issue's A3 ellipse: ellipses on an A3 sheet as Inkscape 1.2.2 writes them
+// (tests/data/inkscape/ellipse-a3.svg: five converted to four-arc paths, one an <ellipse>
+// element; one layer translated, so Inkscape rounds its coordinates to 141.39999 and the like),
+// with the field along the long axis. With the drawing's bbox the extreme vertices lie on it,
+// and neighbour seeding starts at the bbox centre, on the axis: the axis mark runs exactly
+// through both extreme vertices. With the sheet as bbox, "offset" and "narrow" reproduce the
+// issue on the engine before the one-rule inside test (commit 8d1da42): a mark at y = 148.5
+// ran from their vertex at (417, 149) on to the sheet's edge, 3 mm outside.
+struct EllipseRun {
+  Measured m;
+  double axis_lo = 1e300, axis_hi = -1e300;  // extent of the mark on the axis, mm
+};
+
+EllipseRun hatch_ellipse(const Scene& scene, std::size_t i, Seeding seeding,
+                         const std::vector<Mark>& marks) {
+  Case k;
+  k.shape = scene.shapes[i];
+  k.seeding = seeding;
+  const BBox& b = k.shape.bbox;
+  const bool vertical = b.height() > b.width();
+  const Vec2 c{0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1)};
+  EllipseRun run;
+  std::vector<Mark> mine;
+  for (const Mark& m : marks) {
+    if (m.shape_index != int(i)) continue;
+    mine.push_back(m);
+    bool on_axis = true;
+    for (const MarkPoint& p : m.points)
+      on_axis = on_axis && std::fabs(vertical ? p.x - c.x : p.y - c.y) < 1e-3;
+    for (const MarkPoint& p : m.points) {
+      if (!on_axis) break;
+      run.axis_lo = std::min(run.axis_lo, vertical ? p.y : p.x);
+      run.axis_hi = std::max(run.axis_hi, vertical ? p.y : p.x);
+    }
+  }
+  run.m = measure(k, mine);
+  std::printf(
+      "ellipse %-8s seeding %d: bbox %.5f %.5f %.5f %.5f, %zu marks, %zu outside, ink %.3f\n",
+      k.shape.name.c_str(), int(seeding), b.x0, b.y0, b.x1, b.y1, mine.size(), run.m.outside,
+      run.m.ink);
+  EXPECT_EQ(run.m.outside, 0u) << k.shape.name << " seeding " << int(seeding) << ": first ("
+                               << run.m.worst.x << ", " << run.m.worst.y << ")";
+  EXPECT_GE(run.m.ink, 0.9) << k.shape.name << " seeding " << int(seeding);
+  EXPECT_FALSE(stub_epidemic(run.m)) << k.shape.name << " seeding " << int(seeding);
+  return run;
+}
+
+// The exact judge over some 25,000 points per run is most of the time: 71 s under the
+// sanitizers with all three seedings, so there only the default.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
+constexpr Seeding kEllipseSeedings[] = {Seeding::neighbour};
+#else
+constexpr Seeding kEllipseSeedings[] = {Seeding::neighbour, Seeding::grid, Seeding::line};
+#endif
+
+TEST(EngineProperties, InkscapeEllipsesOnA3KeepTheAxisMarkInside) {
+  Scene scene =
+      import_svg_scene(std::string(BURIN_SOURCE_DIR) + "/tests/data/inkscape/ellipse-a3.svg");
+  ASSERT_EQ(scene.shapes.size(), 6u);
+  for (bool sheet : {false, true}) {
+    if (sheet)  // constant fields: a larger bbox only stretches their cells
+      for (HatchingShape& s : scene.shapes) s.bbox = {0, 0, 420, 297};
+    for (Seeding seeding : kEllipseSeedings) {
+      HatchOptions o;
+      o.seeding = seeding;
+      const std::vector<Mark> marks = hatch_scene(scene, o);
+      for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const EllipseRun run = hatch_ellipse(scene, i, seeding, marks);
+        if (sheet || seeding != Seeding::neighbour) continue;
+        // The axis mark spans the ellipse from vertex to vertex (within a step of each: its tip
+        // may stop short where the boundary closes in); the exact test keeps it from running
+        // past them.
+        const BBox& b = scene.shapes[i].bbox;
+        const bool vertical = b.height() > b.width();
+        const double step = scene.shapes[i].spacing.values[0];
+        std::printf("  axis mark %.5f .. %.5f\n", run.axis_lo, run.axis_hi);
+        EXPECT_LE(run.axis_lo, (vertical ? b.y0 : b.x0) + step) << scene.shapes[i].name;
+        EXPECT_GE(run.axis_hi, (vertical ? b.y1 : b.x1) - step) << scene.shapes[i].name;
       }
     }
   }

@@ -83,11 +83,20 @@ class Engine {
   EngineStatus try_seed(Vec2 p, const Known* data);
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
   void add_secondary_candidates(Vec2 q, const Known& k);
+  // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
+  Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
   int self_gap(double spacing) const;
+  // Moves a passing grid seed (and its data) to a whole multiple of d_sep from the nearest
+  // streamline within reach (trace.cpp); false, both unchanged, where that would not pass.
+  bool snap(Vec2& p, Known& k) const;
+  // p moved along the normal of dir to dsep from the line through w; false if not usable.
+  bool across(Vec2 p, Vec2 w, Vec2 dir, double dsep, Vec2& q) const;
   // True if a recent rejection witness lies within `radius` of p, unhidden by barriers.
   bool witnessed(Vec2 p, double radius) const;
   // clip.cpp
-  EngineStatus emit(std::size_t lo, std::size_t hi);
+  EngineStatus emit(std::size_t lo, std::size_t hi);  // reorders points_ (arc points)
+  bool arc_point(std::size_t i, std::size_t j, MarkPoint& out) const;
+  bool refine_arcs(std::size_t& lo, std::size_t& hi);
   void emit_range(std::size_t first, std::size_t last);
 
   const SegmentGrid* barriers() const {
@@ -123,6 +132,8 @@ class Engine {
   SecondarySeed popped_secondary_{};
   GridSeeds grid_seeds_;
   bool centre_tried_ = false;
+  bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
+  bool curved_ = false;     // the streamline in progress took an RK4 step
   // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
   // points newer than a rejection are ever rolled back).
   static constexpr std::size_t kWitnesses = 4;

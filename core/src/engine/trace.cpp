@@ -35,6 +35,14 @@ double span(Vec2 a, Vec2 b) {
 
 constexpr std::uint8_t kSecondaryPerDeadCell = 4;  // queued at once; bounds the ring
 constexpr std::size_t kMinPoints = 5;              // Section 6 minimum length test
+// The midpoint rule drifts outwards on a circle by h^4 / 16 r^3 a step: 0.2 mm a turn at
+// r = 4 mm with h = 2 mm, which spiralled the vortex disc's inner rings into their neighbours
+// (issue 13). Steps whose direction turns by more than this (radians, from p to the midpoint)
+// take the RK4 step instead; straighter steps keep the midpoint rule's exact result.
+constexpr double kCurvedStep = 0.01;
+constexpr double kSnapReach = 8;  // d_sep: how far a grid seed looks for a streamline to align to
+constexpr double kFineLattice = 0.25;  // d_sep: below this step rejected grid seeds stay put
+constexpr int kSlideSteps = 4;         // tries of half d_sep each way along the field
 }  // namespace
 
 bool Engine::witnessed(Vec2 p, double radius) const {
@@ -59,6 +67,51 @@ int Engine::self_gap(double spacing) const {
   return static_cast<int>(std::ceil(3 * spacing / plan_.step)) + 2;
 }
 
+// Grid vertices sit at lattice offsets from the streamlines already placed, not at d_sep: at
+// 45 degrees with vertex spacing d_sep they are d_sep / 2^0.5 apart across the field, every
+// other one is rejected and the marks end up 2^0.5 d_sep apart (ink 0.71; paper 8.2). So grid
+// seeds of grid and line seeding move along the field's normal to a whole multiple of d_sep
+// from the line through a streamline point w: a rejected seed to d_sep away from the point
+// that rejected it, a passing one to the multiple nearest its distance from the nearest point
+// within 8 d_sep (only d_sep itself, within 2 d_sep, where the spacing varies). Aligning to
+// the next streamline alone left the gaps of 2 to 2.7 d_sep between streamlines of the
+// coarse levels (5.66 mm apart at 45 degrees) empty. False where w lies ahead or behind (a
+// tip), or where no position near the moved one along the field is inside the mask.
+bool Engine::across(Vec2 p, Vec2 w, Vec2 dir, double dsep, Vec2& q) const {
+  Vec2 n = perp(dir);
+  double s = dot(p - w, n);
+  if (s < 0) {
+    n = n * -1.0;
+    s = -s;
+  }
+  if (s < 0.5 * dsep) return false;
+  const Vec2 moved = p + n * (std::max(1.0, std::round(s / dsep)) * dsep - s);
+  // Moved out of the mask (p was near its edge): the same streamline starts a little further
+  // along the field, towards the inside.
+  for (int k = 0; k < 2 * kSlideSteps + 1; ++k) {
+    const double along = (k % 2 == 0 ? 1 : -1) * ((k + 1) / 2) * (0.5 * dsep);
+    q = moved + dir * along;
+    if (shape_.bbox.contains(q) && mask_.strictly_inside(q) &&
+        (barriers() == nullptr || !barriers()->blocked(p, q)))
+      return true;
+  }
+  return false;
+}
+
+bool Engine::snap(Vec2& p, Known& k) const {
+  Vec2 w, q;
+  // Multiples of d_sep mean nothing where the spacing varies: there only the next streamline.
+  const double reach = (plan_.constant_spacing ? kSnapReach : 2.0) * k.spacing;
+  const double d = occupancy_.distance(p, 0, reach, -1, 0, 0, barriers(), &w);
+  if (d >= reach || !across(p, w, k.dir, k.spacing, q)) return false;
+  const FieldSample f = sampler_.sample(q);
+  if (!f.valid || !f.dir_valid) return false;
+  if (!occupancy_.at_least(q, (1 - kEpsilon) * f.spacing, barriers())) return false;
+  p = q;
+  k = {f.width, f.spacing, f.dir};
+  return true;
+}
+
 EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.seeds_tried;
   // Cheap rejection first: a seed too close for the smallest spacing is too close for its own.
@@ -71,7 +124,18 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
     Vec2 w;
     if (!occupancy_.at_least(p, min_sep, barriers(), &w)) {
       witness_[witness_next_++ % kWitnesses] = w;
-      return EngineStatus::ok;
+      // A lattice finer than a quarter of d_sep has a passing seed in every gap that can take
+      // a streamline (the passing ones are aligned below): no need to move rejected ones.
+      if (!snap_seed_ || plan_.step < kFineLattice * plan_.min_spacing) return EngineStatus::ok;
+      snap_seed_ = false;  // one move per grid seed
+      // The direction only, where the spacing is one number (a third of the grid mode's time
+      // went to sampling these seeds in full).
+      const FieldSample f =
+          plan_.constant_spacing ? sampler_.sample_direction(p) : sampler_.sample(p);
+      const double dsep = plan_.constant_spacing ? plan_.min_spacing : f.spacing;
+      Vec2 q;
+      if (!f.valid || !f.dir_valid || !across(p, w, f.dir, dsep, q)) return EngineStatus::ok;
+      return try_seed(q, nullptr);
     }
   }
   Known k;
@@ -87,6 +151,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   const double sep = (1 - kEpsilon) * k.spacing;
   if ((data != nullptr || sep != min_sep) && !occupancy_.at_least(p, sep, barriers()))
     return EngineStatus::ok;
+  if (snap_seed_) snap(p, k);
 
   const std::int32_t line = next_line_++;
   const std::size_t occupancy_mark = occupancy_.size();
@@ -97,6 +162,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   dirs_[seed] = k.dir;
   if (!occupancy_.insert(p, line, 0)) return EngineStatus::too_many_points;
   std::size_t forward = 0, backward = 0;
+  curved_ = false;
   EngineStatus st = trace(+1, k, line, forward);
   if (st == EngineStatus::ok) st = trace(-1, k, line, backward);
   if (st != EngineStatus::ok) return st;
@@ -111,9 +177,9 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   ++stats_.streamlines;
   if (data != nullptr) ++stats_.secondary_streamlines;
   const std::size_t lo = seed - backward, hi = seed + forward;
+  // Candidates first: emitting moves the points to slot in arc points.
+  if (options_.seeding == Seeding::neighbour) push_neighbour_candidates(lo, hi);
   st = emit(lo, hi);
-  if (st == EngineStatus::ok && options_.seeding == Seeding::neighbour)
-    push_neighbour_candidates(lo, hi);
   return st;
 }
 
@@ -137,6 +203,10 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     Vec2 dmid = mid.valid && mid.dir_valid ? aligned(mid.dir, dir) : dir;
     if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
+    if (const Vec2 turn = dmid - dir; dot(turn, turn) > kCurvedStep * kCurvedStep) {
+      q = rk4_step(p, dir, dmid, q);
+      curved_ = true;
+    }
     bool last = false;
     if (!box.contains(q)) {
       q = p + (q - p) * exit_param(p, q, box);
@@ -190,6 +260,23 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     dir = k.dir;
     d_prev = d;
   }
+}
+
+Vec2 Engine::rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const {
+  // Classic RK4 with k1, k2 the midpoint rule's samples. Its result is kept only where every
+  // sample is valid and in view of p (a barrier between would mix in the far side's field).
+  const double h = plan_.step;
+  const SegmentGrid* walls = barriers();
+  const Vec2 p3 = p + k2 * (0.5 * h);
+  const FieldSample s3 = sampler_.sample_direction(p3);
+  if (!s3.valid || !s3.dir_valid) return q_mid;
+  const Vec2 k3 = aligned(s3.dir, k2);
+  const Vec2 p4 = p + k3 * h;
+  const FieldSample s4 = sampler_.sample_direction(p4);
+  if (!s4.valid || !s4.dir_valid) return q_mid;
+  const Vec2 k4 = aligned(s4.dir, k3);
+  if (walls != nullptr && (walls->blocked(p, p3) || walls->blocked(p, p4))) return q_mid;
+  return p + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6);
 }
 
 void Engine::add_secondary_candidates(Vec2 q, const Known& k) {
