@@ -1,21 +1,14 @@
 #include "burin/gcode/passes.hpp"
 
+#include "burin/gcode/pass_core.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace burin {
 namespace {
 
-Vec2 normalized(Vec2 v) {
-  const double l = length(v);
-  return l > 0 ? v * (1 / l) : Vec2{0, 0};
-}
-Vec2 left_normal(Vec2 d) {
-  return {-d.y, d.x};
-}
-Vec2 lerp(Vec2 a, Vec2 b, double t) {
-  return a + (b - a) * t;
-}
+using pass_core::lerp;
 
 // The mark's spine without repeated points, with arc length per point.
 struct Spine {
@@ -23,17 +16,11 @@ struct Spine {
   std::vector<double> w, s;
 };
 Spine clean_spine(const Mark& mark) {
-  Spine sp;
-  for (const MarkPoint& q : mark.points) {
-    const Vec2 v{q.x, q.y};
-    if (!sp.p.empty() && distance(sp.p.back(), v) < 1e-9) {
-      sp.w.back() = std::max(sp.w.back(), q.width);
-      continue;
-    }
-    sp.s.push_back(sp.p.empty() ? 0 : sp.s.back() + distance(sp.p.back(), v));
-    sp.p.push_back(v);
-    sp.w.push_back(std::max(0.0, q.width));
-  }
+  const std::size_t n = mark.points.size();
+  Spine sp{Polyline(n), std::vector<double>(n), std::vector<double>(n)};
+  const std::size_t m =
+      pass_core::clean_spine(mark.points.data(), n, sp.p.data(), sp.w.data(), sp.s.data());
+  sp.p.resize(m), sp.w.resize(m), sp.s.resize(m);
   return sp;
 }
 
@@ -47,19 +34,8 @@ struct Piece {
 // Pass at nominal offset `o` clipped to where the width covers it.
 std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib) {
   const std::size_t n = sp.p.size();
-  std::vector<double> offsets(n), f(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (centre) {
-      // Wherever w > 0; shrink toward the spine so the nib stays inside while it can.
-      const double room = std::max(0.0, (sp.w[i] - nib) / 2);
-      offsets[i] = std::copysign(std::min(std::abs(o), room), o);
-      f[i] = sp.w[i];
-    } else {
-      offsets[i] = o;
-      f[i] = sp.w[i] / 2 - std::abs(o) - nib / 2;
-    }
-  }
-  const Polyline q = offset_polyline(sp.p, offsets);
+  std::vector<double> offsets(n), f(n), seg(n), arc(n);
+  Polyline q(n), dir(n);
   std::vector<Piece> pieces;
   Piece cur;
   auto close = [&] {
@@ -71,36 +47,9 @@ std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib)
     if (cur.points.empty() || distance(cur.points.back(), v) > 1e-9) cur.points.push_back(v);
     cur.s1 = s, cur.o1 = off;
   };
-  const double eps = 1e-12;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double fa = f[i], fb = f[i + 1];
-    // The centre pass draws a segment if either end has width; others need f >= 0.
-    const bool in_a = centre ? (fa > eps || fb > eps) : fa >= -eps;
-    const bool in_b = centre ? (fa > eps || fb > eps) : fb >= -eps;
-    const auto at = [&](double t) {
-      return std::pair{lerp(q[i], q[i + 1], t), sp.s[i] + (sp.s[i + 1] - sp.s[i]) * t};
-    };
-    const double oa = offsets[i], ob = offsets[i + 1];
-    if (in_a && in_b) {
-      add(q[i], sp.s[i], oa);
-      add(q[i + 1], sp.s[i + 1], ob);
-    } else if (in_a) {
-      const double t = fa / (fa - fb);
-      add(q[i], sp.s[i], oa);
-      const auto [v, s] = at(t);
-      add(v, s, oa + (ob - oa) * t);
-      close();
-    } else if (in_b) {
-      const double t = fa / (fa - fb);
-      const auto [v, s] = at(t);
-      close();
-      add(v, s, oa + (ob - oa) * t);
-      add(q[i + 1], sp.s[i + 1], ob);
-    } else {
-      close();
-    }
-  }
-  close();
+  pass_core::clip_pass(sp.p.data(), sp.w.data(), sp.s.data(), n, o, centre, nib,
+                       {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}},
+                       add, close);
   return pieces;
 }
 
@@ -134,92 +83,22 @@ bool join_inside(const Spine& sp, Vec2 a, double sa, Vec2 b, double sb, double w
   return true;
 }
 
-// Where segments ab and cd cross properly (not at shared end points).
-bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2& at) {
-  const Vec2 r = b - a, q = d - c;
-  const double den = cross(r, q);
-  if (std::abs(den) < 1e-15) return false;
-  const double t = cross(c - a, q) / den, u = cross(c - a, r) / den;
-  if (t <= 1e-12 || t >= 1 - 1e-12 || u <= 1e-12 || u >= 1 - 1e-12) return false;
-  at = a + r * t;
-  return true;
-}
-
-// Replaces each self-intersection loop by its crossing point (one point per vertex is kept,
-// the loop's vertices all moved onto the crossing). An offset curve at distance |o| loops only
-// where the spine turns tighter than |o|, so a loop spans at most a few |o| of spine: look
-// ahead only that far (arc length `reach`, from the spine's cumulative lengths `s`).
-void cut_loops(Polyline& p, const std::vector<double>& s, double reach) {
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i + 3 < n; ++i) {  // segment i against segments i+2 .. n-2
-    if (p[i] == p[i + 1]) continue;
-    std::size_t last = i + 2;
-    while (last + 2 < n && s[last + 1] - s[i + 1] <= reach) ++last;
-    for (std::size_t j = last; j >= i + 2; --j) {  // outermost loop first
-      Vec2 at;
-      if (p[j] == p[j + 1] || !crossing(p[i], p[i + 1], p[j], p[j + 1], at)) continue;
-      for (std::size_t k = i + 1; k <= j; ++k) p[k] = at;
-      break;
-    }
-  }
-}
-
 }  // namespace
 
 int pass_count(double max_width, double nib_width, int passes_option) {
-  if (passes_option > 0) return passes_option;
-  if (!(nib_width > 0) || !(max_width > nib_width)) return 1;
-  return std::max(1, int(std::ceil(max_width / nib_width - 1e-9)));
+  return pass_core::pass_count(max_width, nib_width, passes_option);
 }
 
 double pass_offset(int k, int n, double max_width, double nib_width) {
-  if (n <= 1) return 0;
-  const double spread = std::max(0.0, max_width - nib_width);
-  return (k - (n - 1) / 2.0) * spread / (n - 1);
+  return pass_core::pass_offset(k, n, max_width, nib_width);
 }
 
 Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offsets) {
   const std::size_t n = spine.size();
-  Polyline out(n);
-  if (n < 2) {
-    if (n == 1) out[0] = spine[0];
-    return out;
-  }
-  std::vector<Vec2> dir(n - 1);
-  std::vector<double> seg(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    seg[i] = distance(spine[i], spine[i + 1]);
-    dir[i] = normalized(spine[i + 1] - spine[i]);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 din = dir[i == 0 ? 0 : i - 1], dout = dir[i + 1 == n ? n - 2 : i];
-    Vec2 normal = normalized(left_normal(din) + left_normal(dout));
-    if (length(normal) == 0) normal = left_normal(dout);  // a full U-turn
-    double o = offsets[i];
-    // Miter: keep the offset distance from both adjacent segments (capped at 2x).
-    const double c = std::max(0.5, dot(normal, left_normal(dout)));
-    if (i > 0 && i + 1 < n) {
-      const double turn = std::acos(std::clamp(dot(din, dout), -1.0, 1.0));
-      // Radius of curvature from the turning angle and the neighbouring segments.
-      const double radius = turn > 1e-9 ? 0.5 * (seg[i - 1] + seg[i]) / turn : 1e300;
-      const bool inner = o * dot(normal, dout - din) > 0;
-      if (inner && std::abs(o) > 0.9 * radius) o = std::copysign(0.9 * radius, o);
-    }
-    out[i] = spine[i] + normal * (o / c);
-  }
-  // Collapse backward steps (the offset running against the spine, the start of a loop) onto
-  // the previous point, then cut out any loop that remains.
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vec2 step = out[i] - out[i - 1];
-    if (dot(step, dir[i - 1]) < 0 && dot(step, dir[i]) < 0) out[i] = out[i - 1];
-  }
-  std::vector<double> arc(n, 0.0);
-  double widest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) arc[i] = arc[i - 1] + seg[i - 1];
-    widest = std::max(widest, std::abs(offsets[i]));
-  }
-  cut_loops(out, arc, 8 * widest + 1e-9);
+  Polyline out(n), dir(n);
+  std::vector<double> seg(n), arc(n);
+  pass_core::offset_polyline(spine.data(), offsets.data(), n, out.data(),
+                             {dir.data(), seg.data(), arc.data()});
   return out;
 }
 

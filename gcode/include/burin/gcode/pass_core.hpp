@@ -1,0 +1,200 @@
+// The pass maths of docs/planning.md ("Width with a real pen") over caller buffers: no heap, no
+// exceptions, no std containers, so the host's planner (gcode/src/passes.cpp) and the firmware's
+// G-code co-processor (firmware/src/gcode_out.cpp) compile the very same code and cannot drift.
+// A mark of width w(s) is drawn by n passes of a nib of width p; pass k sits at offset
+//   o_k = (k - (n-1)/2) * (w_max - p) / (n-1)       (o_0 = 0 when n = 1)
+// along the spine's normals and is drawn only where |o_k| + p/2 <= w(s)/2. The centre pass
+// (k = floor((n-1)/2)) is drawn wherever w > 0, its offset shrinking to fit.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "burin/base/geometry.hpp"
+
+namespace burin::pass_core {
+
+inline Vec2 normalized(Vec2 v) {
+  const double l = length(v);
+  return l > 0 ? v * (1 / l) : Vec2{0, 0};
+}
+inline Vec2 left_normal(Vec2 d) {
+  return {-d.y, d.x};
+}
+inline Vec2 lerp(Vec2 a, Vec2 b, double t) {
+  return a + (b - a) * t;
+}
+
+inline int pass_count(double max_width, double nib_width, int passes_option) {
+  if (passes_option > 0) return passes_option;
+  if (!(nib_width > 0) || !(max_width > nib_width)) return 1;
+  return std::max(1, int(std::ceil(max_width / nib_width - 1e-9)));
+}
+
+inline double pass_offset(int k, int n, double max_width, double nib_width) {
+  if (n <= 1) return 0;
+  const double spread = std::max(0.0, max_width - nib_width);
+  return (k - (n - 1) / 2.0) * spread / (n - 1);
+}
+
+// One spine point of the pass at nominal offset o (mm) where the mark is w (mm) wide: the
+// offset used there and the margin f, the pass being drawn where f >= 0 (the centre pass: where
+// f = w > 0, its offset shrunk toward the spine so the nib stays inside while it can).
+inline void pass_point(double o, double w, bool centre, double nib, double& offset, double& f) {
+  if (centre) {
+    const double room = std::max(0.0, (w - nib) / 2);
+    offset = std::copysign(std::min(std::abs(o), room), o);
+    f = w;
+  } else {
+    offset = o;
+    f = w / 2 - std::abs(o) - nib / 2;
+  }
+}
+
+// Where segments ab and cd cross properly (not at shared end points).
+inline bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2& at) {
+  const Vec2 r = b - a, q = d - c;
+  const double den = cross(r, q);
+  if (std::abs(den) < 1e-15) return false;
+  const double t = cross(c - a, q) / den, u = cross(c - a, r) / den;
+  if (t <= 1e-12 || t >= 1 - 1e-12 || u <= 1e-12 || u >= 1 - 1e-12) return false;
+  at = a + r * t;
+  return true;
+}
+
+// Replaces each self-intersection loop by its crossing point (one point per vertex is kept,
+// the loop's vertices all moved onto the crossing). An offset curve at distance |o| loops only
+// where the spine turns tighter than |o|, so a loop spans at most a few |o| of spine: look
+// ahead only that far (arc length `reach`, from the spine's cumulative lengths `s`).
+inline void cut_loops(Vec2* p, std::size_t n, const double* s, double reach) {
+  for (std::size_t i = 0; i + 3 < n; ++i) {  // segment i against segments i+2 .. n-2
+    if (p[i] == p[i + 1]) continue;
+    std::size_t last = i + 2;
+    while (last + 2 < n && s[last + 1] - s[i + 1] <= reach) ++last;
+    for (std::size_t j = last; j >= i + 2; --j) {  // outermost loop first
+      Vec2 at;
+      if (p[j] == p[j + 1] || !crossing(p[i], p[i + 1], p[j], p[j + 1], at)) continue;
+      for (std::size_t k = i + 1; k <= j; ++k) p[k] = at;
+      break;
+    }
+  }
+}
+
+// Scratch for offset_polyline over n spine points: dir and seg hold n - 1, arc n.
+struct OffsetScratch {
+  Vec2* dir;
+  double* seg;
+  double* arc;
+};
+
+// Spine offset by offsets[i] mm along the left normals into out[0, n), the offset clamped to
+// the local radius of curvature on the inner side and loops cut out.
+inline void offset_polyline(const Vec2* spine, const double* offsets, std::size_t n, Vec2* out,
+                            OffsetScratch scratch) {
+  if (n < 2) {
+    if (n == 1) out[0] = spine[0];
+    return;
+  }
+  Vec2* dir = scratch.dir;
+  double* seg = scratch.seg;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    seg[i] = distance(spine[i], spine[i + 1]);
+    dir[i] = normalized(spine[i + 1] - spine[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 din = dir[i == 0 ? 0 : i - 1], dout = dir[i + 1 == n ? n - 2 : i];
+    Vec2 normal = normalized(left_normal(din) + left_normal(dout));
+    if (length(normal) == 0) normal = left_normal(dout);  // a full U-turn
+    double o = offsets[i];
+    // Miter: keep the offset distance from both adjacent segments (capped at 2x).
+    const double c = std::max(0.5, dot(normal, left_normal(dout)));
+    if (i > 0 && i + 1 < n) {
+      const double turn = std::acos(std::clamp(dot(din, dout), -1.0, 1.0));
+      // Radius of curvature from the turning angle and the neighbouring segments.
+      const double radius = turn > 1e-9 ? 0.5 * (seg[i - 1] + seg[i]) / turn : 1e300;
+      const bool inner = o * dot(normal, dout - din) > 0;
+      if (inner && std::abs(o) > 0.9 * radius) o = std::copysign(0.9 * radius, o);
+    }
+    out[i] = spine[i] + normal * (o / c);
+  }
+  // Collapse backward steps (the offset running against the spine, the start of a loop) onto
+  // the previous point, then cut out any loop that remains.
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 step = out[i] - out[i - 1];
+    if (dot(step, dir[i - 1]) < 0 && dot(step, dir[i]) < 0) out[i] = out[i - 1];
+  }
+  double* arc = scratch.arc;
+  double widest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    arc[i] = i > 0 ? arc[i - 1] + seg[i - 1] : 0.0;
+    widest = std::max(widest, std::abs(offsets[i]));
+  }
+  cut_loops(out, n, arc, 8 * widest + 1e-9);
+}
+
+// A mark's spine without repeated points (their widths merged by max, negative widths as 0),
+// with arc length per point, into p, w, s (capacity n each); returns the point count.
+template <class Point>
+std::size_t clean_spine(const Point* points, std::size_t n, Vec2* p, double* w, double* s) {
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 v{points[i].x, points[i].y};
+    if (m > 0 && distance(p[m - 1], v) < 1e-9) {
+      w[m - 1] = std::max(w[m - 1], points[i].width);
+      continue;
+    }
+    s[m] = m == 0 ? 0 : s[m - 1] + distance(p[m - 1], v);
+    p[m] = v;
+    w[m] = std::max(0.0, points[i].width);
+    ++m;
+  }
+  return m;
+}
+
+// Buffers of one pass over n spine points: offsets, margins and the offset curve, n each.
+struct PassScratch {
+  double* offsets;
+  double* f;
+  Vec2* q;
+  OffsetScratch offset;
+};
+
+// The pass at nominal offset o clipped to where the width covers it, as drawn stretches:
+// add(point, arc length, offset) appends to the current stretch, close() ends it (it may be
+// called with an empty stretch).
+template <class Add, class Close>
+void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, double o,
+               bool centre, double nib, PassScratch scratch, Add&& add, Close&& close) {
+  double* offsets = scratch.offsets;
+  double* f = scratch.f;
+  for (std::size_t i = 0; i < n; ++i) pass_point(o, w[i], centre, nib, offsets[i], f[i]);
+  Vec2* q = scratch.q;
+  offset_polyline(p, offsets, n, q, scratch.offset);
+  const double eps = 1e-12;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double fa = f[i], fb = f[i + 1];
+    // The centre pass draws a segment if either end has width; others need f >= 0.
+    const bool in_a = centre ? (fa > eps || fb > eps) : fa >= -eps;
+    const bool in_b = centre ? (fa > eps || fb > eps) : fb >= -eps;
+    const double oa = offsets[i], ob = offsets[i + 1];
+    if (in_a && in_b) {
+      add(q[i], s[i], oa);
+      add(q[i + 1], s[i + 1], ob);
+    } else if (in_a) {
+      const double t = fa / (fa - fb);
+      add(q[i], s[i], oa);
+      add(lerp(q[i], q[i + 1], t), s[i] + (s[i + 1] - s[i]) * t, oa + (ob - oa) * t);
+      close();
+    } else if (in_b) {
+      const double t = fa / (fa - fb);
+      close();
+      add(lerp(q[i], q[i + 1], t), s[i] + (s[i + 1] - s[i]) * t, oa + (ob - oa) * t);
+      add(q[i + 1], s[i + 1], ob);
+    } else {
+      close();
+    }
+  }
+  close();
+}
+
+}  // namespace burin::pass_core
