@@ -23,12 +23,13 @@ set(BURIN_FW_STACK_BYTES 32768 CACHE STRING "Stack (bytes)")
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${ROOT}/core/src/engine/*.cpp)
 set(FW_SOURCES src/startup.c src/board.c src/heap_trap.c src/new_trap.cpp src/frames.cpp
-  src/main.cpp)
+  src/gcode_out.cpp src/main.cpp)
 set(LD_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2-an386.ld)
 
 function(burin_firmware name)
   add_executable(${name} ${FW_SOURCES} ${ENGINE_SOURCES})
-  target_include_directories(${name} PRIVATE ${ROOT}/base/include ${ROOT}/core/include src)
+  target_include_directories(${name} PRIVATE ${ROOT}/base/include ${ROOT}/core/include
+    ${ROOT}/gcode/include src)
   target_compile_definitions(${name} PRIVATE BURIN_FW_JOB_BYTES=${BURIN_FW_JOB_BYTES}
     BURIN_FW_ARENA_BYTES=${BURIN_FW_ARENA_BYTES} ${ARGN})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wdouble-promotion

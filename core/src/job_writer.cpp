@@ -124,9 +124,39 @@ void put_shape(Out& out, const HatchingShape& s, double step) {
   put_curves(out, s.barriers, s);
   out.patch(start, u32_of(out.bytes.size() - start, s));
 }
+
+void put_gcode(Out& out, const JobGcode& g) {
+  const std::size_t start = out.bytes.size();
+  out.put(kJobGcodeMagic);
+  out.put(kJobGcodeVersion);
+  out.put(std::uint16_t{0});
+  out.put(std::uint32_t{0});  // section bytes
+  out.put(std::uint32_t{0});
+  for (double v : {g.nib_width, g.draw_feed, g.travel_feed}) out.put(v);
+  for (double v : g.place) out.put(v);
+  out.put(g.width_scale);
+  for (double v : g.machine) out.put(v);
+  out.put(g.passes_option);
+  for (std::uint32_t v : {g.decimals, g.rapid_travel, g.mark_points}) out.put(v);
+  const char* texts[] = {g.start, g.pen_down, g.pen_up, g.end};
+  for (const char* t : texts) {
+    const std::size_t n = std::strlen(t) + 1;
+    if (n > kJobMaxGcodeText)
+      throw std::runtime_error("G-code section: a profile text is over " +
+                               std::to_string(kJobMaxGcodeText) + " bytes");
+    out.put(static_cast<std::uint32_t>(n));
+  }
+  for (const char* t : texts) {
+    for (const char* c = t; *c; ++c) out.put(*c);
+    out.put('\0');
+    out.pad8();
+  }
+  out.patch(start + 8, static_cast<std::uint32_t>(out.bytes.size() - start));
+}
 }  // namespace
 
-std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& options) {
+std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& options,
+                                   const JobGcode* gcode) {
   Out out;
   out.put(kJobMagic);
   out.put(kJobVersion);
@@ -135,7 +165,8 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
   out.put(static_cast<std::uint32_t>(scene.shapes.size()));
   out.put(std::uint32_t{0});  // arena bytes
   out.put(static_cast<std::uint8_t>(options.seeding));
-  for (int i = 0; i < 7; ++i) out.put(std::uint8_t{0});
+  out.put(gcode ? kJobSectionGcode : std::uint8_t{0});
+  for (int i = 0; i < 6; ++i) out.put(std::uint8_t{0});
   out.put(std::uint32_t{0});  // CRC
   std::size_t arena = 0;
   for (const HatchingShape& s : scene.shapes) {
@@ -150,6 +181,7 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
     // The resolved step, so that the receiver needs no options to hatch the same marks.
     put_shape(out, s, engine_step(s, eo));
   }
+  if (gcode) put_gcode(out, *gcode);
   const HatchingShape none;
   out.patch(8, u32_of(out.bytes.size(), none));
   out.patch(16, u32_of(arena, none));

@@ -85,8 +85,22 @@ void decode_payload(wire::FrameType type, const std::uint8_t* p, std::size_t n,
       need(n > 4 && p[n - 1] == 0, source, offset, "a trap frame with a NUL-terminated name");
       run.trap = reinterpret_cast<const char*>(p + 4);
       return;
+    case wire::FrameType::gcode:
+      need(n > 0 && p[n - 1] == '\n', source, offset, "a G-code frame of whole lines");
+      run.gcode.append(reinterpret_cast<const char*>(p), n);
+      return;
+    case wire::FrameType::coprocessor:
+      need(n == 24, source, offset, "a 24-byte co-processor frame");
+      run.coprocessor = true;
+      run.gcode_status = static_cast<wire::GcodeStatus>(p[0]);
+      run.gcode_lines = get_u32(p + 4);
+      run.gcode_marks = get_u32(p + 8);
+      run.gcode_capacity = get_u32(p + 12);
+      run.gcode_longest = get_u32(p + 16);
+      run.gcode_buffer_bytes = get_u32(p + 20);
+      return;
   }
-  need(false, source, offset, "a frame type J, M, S, E or T");
+  need(false, source, offset, "a frame type J, M, S, E, T, G or C");
 }
 }  // namespace
 

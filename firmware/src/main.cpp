@@ -10,6 +10,7 @@
 #include "burin/core/job.hpp"
 #include "burin/core/wire.hpp"
 #include "frames.hpp"
+#include "gcode_out.hpp"
 
 #ifndef BURIN_FW_JOB_BYTES
 #define BURIN_FW_JOB_BYTES (256 * 1024)
@@ -27,6 +28,19 @@ constexpr std::uint32_t kByteTimeoutTicks = 2 * BOARD_TIMER_HZ;  // 2 s between 
 
 alignas(64) __attribute__((section(".job_buffer"))) std::uint8_t job[BURIN_FW_JOB_BYTES];
 alignas(64) __attribute__((section(".arena_buffer"))) std::uint8_t arena[BURIN_FW_ARENA_BYTES];
+
+// The G-code co-processor, when the job has its section.
+fw::GcodeOut gcode_out;
+JobGcode gcode_settings;
+bool gcode_mode = false;
+
+constexpr std::size_t align64(std::size_t n) {
+  return (n + 63) / 64 * 64;
+}
+// The pass buffers sit at the arena's top, the engine gets what is below them.
+std::size_t gcode_bytes() {
+  return gcode_mode ? align64(fw::GcodeOut::bytes_needed(gcode_settings)) : 0;
+}
 
 struct Totals {
   std::uint32_t job_bytes = 0;
@@ -68,6 +82,10 @@ void send_end(FirmwareStatus st, const Totals& t, std::uint32_t ticks) {
 }
 
 void emit_mark(void* context, const MarkView& m) {
+  if (gcode_mode) {
+    gcode_out.mark(m);
+    return;
+  }
   const auto count = static_cast<std::uint32_t>(m.count);
   fw::Frame f(FrameType::mark, 8 + count * wire::kPointBytes);
   f.u16(static_cast<std::uint16_t>(*static_cast<const int*>(context)));
@@ -89,6 +107,11 @@ JobStatus receive_job(JobHeader& h) {
   if (st == JobStatus::ok && !receive(job + kJobHeaderBytes, h.total_bytes - kJobHeaderBytes))
     st = JobStatus::truncated;
   if (st == JobStatus::ok) st = check_job(job, h.total_bytes, h);
+  if (st == JobStatus::ok && (h.sections & kJobSectionGcode)) {
+    gcode_mode = read_job_gcode(job, h, gcode_settings);
+    if (!gcode_mode) st = JobStatus::bad_record;
+  }
+  if (st == JobStatus::ok && gcode_bytes() > sizeof arena - h.arena_bytes) st = JobStatus::too_big;
   send_job_reply(st, h);
   return st;
 }
@@ -104,7 +127,8 @@ FirmwareStatus hatch_job(const JobHeader& h, Totals& totals) {
     eo.shape_index = index;
     const std::size_t needed = engine_bytes_needed(shape, eo);
     // A shape larger than the arena comes back as arena_exhausted: run_engine checks.
-    const EngineRun run = run_engine(shape, eo, arena, sizeof arena, {&emit_mark, &index});
+    const EngineRun run =
+        run_engine(shape, eo, arena, sizeof arena - gcode_bytes(), {&emit_mark, &index});
     if (run.status != EngineStatus::ok) result = FirmwareStatus::engine_failed;
     if (run.arena_used > totals.arena_used)
       totals.arena_used = static_cast<std::uint32_t>(run.arena_used);
@@ -149,7 +173,11 @@ int main() {
   }
   totals.job_bytes = h.total_bytes;
   const std::uint32_t t0 = board_timer_ticks();
-  const FirmwareStatus st = hatch_job(h, totals);
+  if (gcode_mode)
+    gcode_out.begin(gcode_settings, arena + sizeof arena - gcode_bytes(), gcode_bytes());
+  FirmwareStatus st = hatch_job(h, totals);
+  if (gcode_mode && gcode_out.finish() != wire::GcodeStatus::ok && st == FirmwareStatus::ok)
+    st = FirmwareStatus::gcode_failed;
   send_end(st, totals, board_timer_ticks() - t0);
   return st == FirmwareStatus::ok ? 0 : 2;
 }

@@ -84,7 +84,41 @@ class GcodeEmitter {
   std::string x_ = "?", y_ = "?", z_ = "?", feed_ = "?";  // "?": unknown after power-up
 };
 
+std::string joined(const std::vector<OutputLine>& lines) {
+  std::string out;
+  for (const OutputLine& l : lines) out += (out.empty() ? "" : "\n") + l.text;
+  return out;
+}
+
 }  // namespace
+
+GrblFixedLines grbl_fixed_lines(const Plan& plan, const MachineProfile& machine) {
+  const PaperProfile paper = paper_that_fits(plan, machine, Dialect::grbl);
+  GrblFixedLines out;
+  {
+    GcodeEmitter g(machine, paper);
+    g.line("G21", -1);
+    g.line("G90", -1);
+    g.pen_up(-1);
+    out.start = joined(g.take());
+  }
+  {
+    GcodeEmitter g(machine, paper);
+    g.pen_down(machine.z_down, -1);
+    out.pen_down = joined(g.take());
+  }
+  {
+    GcodeEmitter g(machine, paper);
+    g.pen_up(-1);
+    out.pen_up = joined(g.take());
+  }
+  {
+    GcodeEmitter g(machine, paper);
+    g.home(-1);
+    out.end = joined(g.take());
+  }
+  return out;
+}
 
 std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& machine) {
   const PaperProfile paper = paper_that_fits(plan, machine, Dialect::grbl);

@@ -53,36 +53,6 @@ std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib)
   return pieces;
 }
 
-// How far point v lies outside the mark's outline (negative inside): distance to the spine
-// minus half the local width, over spine segments with arc length in [s_lo, s_hi].
-double outside_outline(const Spine& sp, Vec2 v, double s_lo, double s_hi) {
-  double best = 1e300;
-  // Only the segments in the arc-length window (binary search to its start).
-  const auto first = std::upper_bound(sp.s.begin(), sp.s.end(), s_lo);
-  const std::size_t from = first == sp.s.begin() ? 0 : std::size_t(first - sp.s.begin()) - 1;
-  for (std::size_t i = from; i + 1 < sp.p.size() && sp.s[i] <= s_hi; ++i) {
-    const Vec2 d = sp.p[i + 1] - sp.p[i];
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(v - sp.p[i], d) / len2, 0.0, 1.0) : 0;
-    const double w = sp.w[i] + (sp.w[i + 1] - sp.w[i]) * t;
-    best = std::min(best, distance(v, sp.p[i] + d * t) - w / 2);
-  }
-  return best;
-}
-
-// The straight pen-down move a -> b stays inside the mark (checked at 9 points).
-// The straight pen-down move a -> b keeps its centre line inside the outline (sampled every
-// quarter nib width; at most 256 samples).
-bool join_inside(const Spine& sp, Vec2 a, double sa, Vec2 b, double sb, double w_max, double nib) {
-  const double lo = std::min(sa, sb) - w_max, hi = std::max(sa, sb) + w_max;
-  const double len = distance(a, b);
-  if (len > std::abs(sb - sa) + 2 * w_max) return false;  // not a local move
-  const int samples = std::clamp(int(len / (nib / 4)) + 2, 3, 256);
-  for (int k = 0; k < samples; ++k)
-    if (outside_outline(sp, lerp(a, b, double(k) / (samples - 1)), lo, hi) > 1e-6) return false;
-  return true;
-}
-
 }  // namespace
 
 int pass_count(double max_width, double nib_width, int passes_option) {
@@ -139,41 +109,31 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
   if (sp.p.size() == 1) return {Polyline{sp.p[0]}};
   const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
   if (!(w_max > 0)) return {sp.p};  // no width data: the spine itself
-  std::vector<int> pass;
-  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, &pass);
-  // Serpentine: whole passes alternate direction — a pass whose end is nearer where the chain
-  // stopped is walked from its last piece back to its first — and each piece is appended while
-  // the joining move stays inside the mark; otherwise the pen lifts for that short hop only.
-  // (Orienting each piece on its own would send the next piece of a broken pass back to the
-  // mark's first end, the pen crossing the whole mark between two pieces.)
-  Polyline chain;
-  double chain_s = 0;
-  for (std::size_t first = 0; first < pieces.size();) {
-    std::size_t last = first;
-    while (last + 1 < pieces.size() && pass[last + 1] == pass[first]) ++last;
-    const bool backward = !chain.empty() && std::abs(pieces[last].s1 - chain_s) <
-                                                std::abs(pieces[first].s0 - chain_s);
-    for (std::size_t j = 0; j <= last - first; ++j) {
-      Piece& piece = pieces[backward ? last - j : first + j];
-      if (backward) {
-        std::reverse(piece.points.begin(), piece.points.end());
-        std::swap(piece.s0, piece.s1);
-      }
-      if (!chain.empty()) {
-        if (join_inside(sp, chain.back(), chain_s, piece.points.front(), piece.s0, w_max, nib)) {
-          chain.insert(chain.end(), piece.points.begin(), piece.points.end());
-          chain_s = piece.s1;
-          continue;
-        }
-        out.push_back(std::move(chain));
-        chain.clear();
-      }
-      chain = piece.points;
-      chain_s = piece.s1;
-    }
-    first = last + 1;
+  // Pass by pass into flat buffers (pass_core's bounds), chained as the firmware chains them.
+  const std::size_t n = sp.p.size();
+  std::vector<double> offsets(n), f(n), seg(n), arc(n);
+  Polyline q(n), dir(n), points(2 * n);
+  std::vector<pass_core::Piece> pieces(n);
+  pass_core::PassPieces pp{points.data(), points.size(), pieces.data(), pieces.size()};
+  const pass_core::SpineView view{sp.p.data(), sp.w.data(), sp.s.data(), n};
+  struct Sink {
+    std::vector<Polyline>& out;
+    void begin() { out.emplace_back(); }
+    void point(Vec2 v) { out.back().push_back(v); }
+    void end() {}
+  } sink{out};
+  pass_core::Chain chain;
+  const int passes = pass_count(w_max, nib, passes_option);
+  for (int k = 0; k < passes; ++k) {
+    pp.clear();
+    pass_core::clip_pass(
+        sp.p.data(), sp.w.data(), sp.s.data(), n, pass_offset(k, passes, w_max, nib),
+        k == (passes - 1) / 2, nib,
+        {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}},
+        [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
+    chain.pass(view, pp, w_max, nib, sink);
   }
-  if (!chain.empty()) out.push_back(std::move(chain));
+  chain.finish(sink);
   return out;
 }
 

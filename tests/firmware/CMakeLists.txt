@@ -27,6 +27,10 @@ else()
   set(ready FALSE)
 endif()
 
+# The G-code co-processor's check: both programs through the simulator (sim/), ink IoU.
+add_executable(burin_gcode_ink gcode_ink.cpp)
+target_link_libraries(burin_gcode_ink PRIVATE burin::sim)
+
 function(burin_fw_test name)
   if(ready)
     add_test(NAME firmware.${name} COMMAND bash ${run} ${ARGN})
@@ -35,7 +39,7 @@ function(burin_fw_test name)
       "echo 'arm-none-eabi-g++, qemu-system-arm or python3 missing: scripts/install-deps.sh'; exit 77")
   endif()
   set_tests_properties(firmware.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500
-    ENVIRONMENT "BURIN=$<TARGET_FILE:burin>;FW_DIR=${fw_dir};ROOT=${PROJECT_SOURCE_DIR};WORK=${CMAKE_CURRENT_BINARY_DIR}/work-${name}")
+    ENVIRONMENT "BURIN=$<TARGET_FILE:burin>;GCODE_INK=$<TARGET_FILE:burin_gcode_ink>;FW_DIR=${fw_dir};ROOT=${PROJECT_SOURCE_DIR};WORK=${CMAKE_CURRENT_BINARY_DIR}/work-${name}")
 endfunction()
 
 list(LENGTH scenes n)
@@ -52,3 +56,11 @@ burin_fw_test(ram-budget-square-50mm ram-budget
 burin_fw_test(heap-trap heap-trap ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)
 burin_fw_test(arena-too-big too-big ${PROJECT_SOURCE_DIR}/configs/scenes/illustration-a3.json)
 burin_fw_test(damaged-job damaged ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)
+# Issue 14's stretch: the firmware plans passes and writes GRBL lines; drawn ink vs burin gcode.
+burin_fw_test(gcode-default-servo gcode ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
+  generic-grbl-servo)
+burin_fw_test(gcode-default-z-axis gcode ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
+  grbl-z-axis)
+# Pass buffers smaller than the longest mark: the co-processor's status, not a crash.
+burin_fw_test(gcode-buffer-too-small gcode-small ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
+  generic-grbl-servo)

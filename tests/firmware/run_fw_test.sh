@@ -6,11 +6,18 @@
 #   heap-trap SCENE   the image with a malloc() at start ends with a trap frame naming it
 #   too-big SCENE     a job whose arena exceeds the firmware's is refused with too_big
 #   damaged SCENE     a job with one flipped byte is refused with a CRC mismatch
+#   gcode SCENE MACHINE  the firmware's G-code (co-processor mode) draws the ink `burin gcode`
+#                     draws (simulator interpreter + rasteriser, IoU >= 0.98, no GRBL error)
+#   gcode-small SCENE MACHINE  pass buffers of 8 points: the run ends with mark_too_long
 set -euo pipefail
 mode=$1 scene=$2
 mkdir -p "$WORK"
 job=$WORK/job.bin reply=$WORK/reply.bin
-"$BURIN" pack "$scene" -o "$job"
+case $mode in
+  gcode) "$BURIN" pack "$scene" -o "$job" --gcode --machine "$3" -q ;;
+  gcode-small) "$BURIN" pack "$scene" -o "$job" --gcode --machine "$3" --gcode-points 8 -q ;;
+  *) "$BURIN" pack "$scene" -o "$job" ;;
+esac
 qemu() { bash "$ROOT/scripts/qemu-fw.sh" "$FW_DIR/$1.elf" "$2" "$reply"; }
 expect_refusal() {  # unpack must fail and say $1
   if "$BURIN" unpack "$reply" --job "$job" >"$WORK/unpack.out" 2>&1; then
@@ -49,5 +56,13 @@ case $mode in
     # reply's 'J' frame, checked through a clean job with the same shapes.
     "$BURIN" pack "$scene" -o "$job"
     expect_refusal "CRC-32 mismatch" ;;
+  gcode)
+    "$BURIN" gcode "$scene" --machine "$3" -o "$WORK/host.gcode" -q
+    qemu burin_fw "$job"
+    "$BURIN" unpack "$reply" --job "$job" --gcode-out "$WORK/mcu.gcode" --icount-shift 0
+    "$GCODE_INK" "$3" "$WORK/host.gcode" "$WORK/mcu.gcode" 0.98 ;;
+  gcode-small)
+    if qemu burin_fw "$job"; then echo "QEMU exit 0 with pass buffers too small"; exit 1; fi
+    expect_refusal "more points than the job's G-code pass buffers hold" ;;
   *) echo "unknown mode $mode"; exit 2 ;;
 esac

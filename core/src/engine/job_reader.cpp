@@ -1,5 +1,6 @@
 // The job reader, shared by the host and the firmware: bounds-checked, allocation-free, and it
 // never trusts a count before checking it against the bytes that are really there.
+#include <cmath>
 #include <cstring>
 
 #include "burin/core/job.hpp"
@@ -178,6 +179,49 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, S
   }
   return Parse::ok;
 }
+// The G-code section at `at` (see JobGcode): every number finite and in range, every text a
+// NUL-terminated run of printable characters and newlines inside the section.
+bool parse_gcode(const std::uint8_t* b, std::size_t at, std::size_t end, JobGcode* out,
+                 std::size_t& size) {
+  if (end - at < kJobGcodeHeaderBytes) return false;
+  const std::uint8_t* g = b + at;
+  size = u32_at(g + 8);
+  if (u32_at(g) != kJobGcodeMagic || u16_at(g + 4) != kJobGcodeVersion || u16_at(g + 6) != 0 ||
+      u32_at(g + 12) != 0 || size % 8 != 0 || size < kJobGcodeHeaderBytes || size > end - at)
+    return false;
+  JobGcode v;
+  v.nib_width = f64_at(g + 16);
+  v.draw_feed = f64_at(g + 24);
+  v.travel_feed = f64_at(g + 32);
+  for (int i = 0; i < 6; ++i) v.place[i] = f64_at(g + 40 + 8 * i);
+  v.width_scale = f64_at(g + 88);
+  for (int i = 0; i < 6; ++i) v.machine[i] = f64_at(g + 96 + 8 * i);
+  v.passes_option = i32_at(g + 144);
+  v.decimals = u32_at(g + 148);
+  v.rapid_travel = u32_at(g + 152);
+  v.mark_points = u32_at(g + 156);
+  bool ok = v.nib_width > 0 && v.nib_width < 1e3 && v.draw_feed > 0 && v.draw_feed < 1e6 &&
+            v.travel_feed > 0 && v.travel_feed < 1e6 && v.width_scale > 0 && v.width_scale < 1e6 &&
+            v.passes_option >= 0 && v.passes_option <= 999 && v.decimals <= 6 &&
+            v.rapid_travel <= 1 && v.mark_points >= 1 && v.mark_points <= kJobMaxMarkPoints;
+  for (int i = 0; i < 6; ++i)
+    ok = ok && std::isfinite(v.place[i]) && std::abs(v.place[i]) < 1e6 &&
+         std::isfinite(v.machine[i]) && std::abs(v.machine[i]) < 1e6;
+  const char** texts[] = {&v.start, &v.pen_down, &v.pen_up, &v.end};
+  std::size_t offset = kJobGcodeHeaderBytes;
+  for (int t = 0; t < 4 && ok; ++t) {
+    const std::uint32_t n = u32_at(g + 160 + 4 * t);
+    ok = n >= 1 && n <= kJobMaxGcodeText && n <= size - offset && g[offset + n - 1] == 0;
+    for (std::uint32_t i = 0; ok && i + 1 < n; ++i)
+      ok = g[offset + i] == '\n' || (g[offset + i] >= ' ' && g[offset + i] < 127);
+    *texts[t] = reinterpret_cast<const char*>(g + offset);
+    offset += (std::size_t(n) + 7) / 8 * 8;
+  }
+  if (!ok || offset != size) return false;
+  if (out) *out = v;
+  return true;
+}
+
 }  // namespace
 
 static_assert(sizeof(Vec2) == 16, "job arrays are read in place");
@@ -209,7 +253,9 @@ JobStatus read_job_header(const std::uint8_t* b, std::size_t n, JobHeader& h) {
   if (h.total_bytes < kJobHeaderBytes || h.total_bytes % 8 != 0) return JobStatus::bad_length;
   if (b[20] > static_cast<std::uint8_t>(Seeding::neighbour)) return JobStatus::bad_seeding;
   h.seeding = static_cast<Seeding>(b[20]);
-  for (int i = 21; i < 28; ++i)
+  h.sections = b[21];
+  if (h.sections & ~kJobSectionGcode) return JobStatus::bad_version;
+  for (int i = 22; i < 28; ++i)
     if (b[i] != 0) return JobStatus::bad_version;  // reserved bytes a later version may use
   return JobStatus::ok;
 }
@@ -229,11 +275,25 @@ JobStatus check_job(const std::uint8_t* b, std::size_t n, JobHeader& h) {
     if (p != Parse::ok) return p == Parse::bad_value ? JobStatus::bad_value : JobStatus::bad_record;
     offset += size;
   }
+  h.records_end = static_cast<std::uint32_t>(offset);
+  if (h.sections & kJobSectionGcode) {
+    std::size_t size = 0;
+    if (!parse_gcode(b, offset, h.total_bytes, nullptr, size)) return JobStatus::bad_record;
+    offset += size;
+  }
   return offset == h.total_bytes ? JobStatus::ok : JobStatus::bad_length;
 }
 
+bool read_job_gcode(const std::uint8_t* bytes, const JobHeader& header, JobGcode& gcode) {
+  std::size_t size = 0;
+  return (header.sections & kJobSectionGcode) &&
+         parse_gcode(bytes, header.records_end, header.total_bytes, &gcode, size);
+}
+
 JobShapes::JobShapes(const std::uint8_t* bytes, const JobHeader& header)
-    : bytes_(bytes), offset_(kJobHeaderBytes), end_(header.total_bytes) {}
+    : bytes_(bytes),
+      offset_(kJobHeaderBytes),
+      end_(header.records_end ? header.records_end : header.total_bytes) {}
 
 bool JobShapes::next(ShapeView& shape) {
   if (offset_ >= end_) return false;

@@ -13,8 +13,24 @@ const char* describe(FirmwareStatus status) {
       return "engine stopped with an error";
     case FirmwareStatus::trapped:
       return "firmware trapped (heap use or fault)";
+    case FirmwareStatus::gcode_failed:
+      return "G-code co-processor stopped";
   }
   return "unknown firmware status";
+}
+
+const char* describe(GcodeStatus status) {
+  switch (status) {
+    case GcodeStatus::ok:
+      return "ok";
+    case GcodeStatus::mark_too_long:
+      return "a mark has more points than the job's G-code pass buffers hold (mark_points)";
+    case GcodeStatus::line_too_long:
+      return "a G-code line would exceed GRBL's 80-character line buffer";
+    case GcodeStatus::no_room:
+      return "the G-code pass buffers do not fit beside the engine's arena";
+  }
+  return "unknown G-code status";
 }
 
 }  // namespace burin::wire

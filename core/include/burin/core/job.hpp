@@ -8,7 +8,8 @@
 //     0 u32 magic "BJOB"   4 u16 version (2)   6 u16 header bytes (32)
 //     8 u32 total bytes (header included)      12 u32 shape count
 //    16 u32 arena bytes (largest engine_bytes_needed() of any shape, measured by the writer)
-//    20 u8 seeding (0 grid, 1 line, 2 neighbour)  21..27 zero
+//    20 u8 seeding (0 grid, 1 line, 2 neighbour)  21 u8 sections (bit 0: a G-code section
+//    follows the shape records)  22..27 zero
 //    28 u32 CRC-32 (IEEE) of bytes [0, 28) and [32, total)
 //   then per shape a record, 8-aligned:
 //     0 u32 record bytes  4 u32 name bytes (with NUL, padded to 8)  8 i32 pen
@@ -21,6 +22,7 @@
 //    value = m / 10^k, correctly rounded; the writer picks it only where that is exact);
 //    u32 mask ends[curves] (padded to 8), f64 mask points[2 n] (x y, mm),
 //    u32 barrier ends[curves] (padded to 8), f64 barrier points[2 n].
+//   then, when sections bit 0 is set, the G-code section (8-aligned, layout at JobGcode).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -73,12 +75,50 @@ const char* describe(JobStatus status);
 // CRC-32 (IEEE 802.3, reflected, init and final xor 0xffffffff), continued from `crc`.
 std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* bytes, std::size_t n);
 
+// The G-code co-processor's settings (docs/firmware.md, "G-code co-processor"). Section layout,
+// offsets from its start: 0 u32 magic "GCOD"  4 u16 section version (1)  6 u16 0
+//   8 u32 section bytes (a multiple of 8)  12 u32 0  16 f64 nib width  24 f64 draw feed
+//   32 f64 travel feed  40 f64 place[6]  88 f64 width scale  96 f64 machine[6]
+//   144 i32 passes option  148 u32 decimals  152 u32 rapid travel  156 u32 mark points
+//   160 u32 bytes of start, pen down, pen up, end (each with its NUL)  176 the four texts,
+//   each padded to 8.
+constexpr std::uint32_t kJobGcodeMagic = 0x444f4347u;  // "GCOD" read as a little-endian u32
+constexpr std::uint16_t kJobGcodeVersion = 1;
+constexpr std::size_t kJobGcodeHeaderBytes = 176;
+constexpr std::uint8_t kJobSectionGcode = 1;           // bit of header byte 21
+constexpr std::uint32_t kJobMaxMarkPoints = 1u << 20;  // limit of mark_points
+constexpr std::uint32_t kJobMaxGcodeText = 1024;       // bytes of one text, NUL included
+
+struct JobGcode {
+  double nib_width = 0;    // mm on the sheet
+  double draw_feed = 0;    // mm/min, pen-down moves
+  double travel_feed = 0;  // mm/min, pen-up moves when not rapid
+  // sheet mm = [place0 place1; place2 place3] scene mm + [place4 place5]: the host's
+  // place_drawing(); mark widths on the sheet are scene widths times width_scale.
+  double place[6] = {1, 0, 0, 1, 0, 0};
+  double width_scale = 1;
+  // machine mm = [machine0 machine1; machine2 machine3] sheet mm + [machine4 machine5]: the
+  // profile's to_machine() (origin corner, flips, offsets), affine for GRBL.
+  double machine[6] = {1, 0, 0, 1, 0, 0};
+  std::int32_t passes_option = 0;  // 0 auto (from width and nib), else that many passes
+  std::uint32_t decimals = 3;      // digits after the point in X / Y words, <= 6
+  std::uint32_t rapid_travel = 0;  // 1: pen-up moves as G0, 0: G1 at travel_feed
+  std::uint32_t mark_points = 0;   // capacity of the pass buffers, points of one mark
+  // '\n'-separated GRBL lines from the profile, NUL-terminated, pointing into the job.
+  const char* start = "";     // before the first mark (units, absolute, pen up)
+  const char* pen_down = "";  // after the travel to a pass
+  const char* pen_up = "";    // after a pass
+  const char* end = "";       // after the last mark (home)
+};
+
 struct JobHeader {
   std::uint16_t version = 0;
   std::uint32_t total_bytes = 0;
   std::uint32_t shape_count = 0;
   std::uint32_t arena_bytes = 0;
   Seeding seeding = Seeding::neighbour;
+  std::uint8_t sections = 0;      // header byte 21
+  std::uint32_t records_end = 0;  // set by check_job: where the shape records end
 };
 
 // Checks only the fixed header (what a receiver has after 32 bytes): magic, version, sizes.
@@ -86,6 +126,9 @@ JobStatus read_job_header(const std::uint8_t* bytes, std::size_t n, JobHeader& h
 
 // Checks the whole job (header, CRC, every record) without copying anything.
 JobStatus check_job(const std::uint8_t* bytes, std::size_t n, JobHeader& header);
+
+// The G-code section of a job check_job() accepted with kJobSectionGcode set; false otherwise.
+bool read_job_gcode(const std::uint8_t* bytes, const JobHeader& header, JobGcode& gcode);
 
 // Walks the shapes of a job check_job() accepted.
 class JobShapes {

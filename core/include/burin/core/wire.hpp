@@ -11,6 +11,9 @@
 //       job and arena buffers), u32 job bytes, u32 largest arena carved, u32 stack high-water
 //       bytes, u32 timer ticks of the run (see docs/firmware.md), u32 timer tick rate (Hz)
 //   'T' trap: u32 code (1 heap use, 2 hard fault), then the NUL-terminated name of the call
+//   'G' G-code (jobs with a G-code section): one or more whole GRBL lines, each ending in '\n'
+//   'C' co-processor done (before 'E'): u8 GcodeStatus, u8 0, u16 0, u32 lines, u32 marks
+//       drawn, u32 mark points capacity, u32 longest mark (points), u32 pass buffer bytes
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +30,8 @@ enum class FrameType : std::uint8_t {
   shape_done = 'S',
   end = 'E',
   trap = 'T',
+  gcode = 'G',
+  coprocessor = 'C',
 };
 
 // How the firmware ended a job; stable numbers, described by describe(FirmwareStatus).
@@ -35,9 +40,21 @@ enum class FirmwareStatus : std::uint8_t {
   job_refused = 1,    // the 'J' frame's JobStatus says why
   engine_failed = 2,  // a shape ended with an EngineStatus other than ok ('S' says which)
   trapped = 3,        // heap use or a fault ('T' frame)
+  gcode_failed = 4,   // the G-code co-processor stopped ('C' frame's GcodeStatus says why)
 };
 
 const char* describe(FirmwareStatus status);
+
+// How the G-code co-processor ended; stable numbers, described by describe(GcodeStatus).
+enum class GcodeStatus : std::uint8_t {
+  ok = 0,
+  mark_too_long = 1,  // a mark has more points than the job's pass buffers hold (mark_points)
+  line_too_long = 2,  // a line would exceed GRBL's 80-character line buffer
+  no_room = 3,        // the pass buffers do not fit beside the engine's arena
+};
+
+const char* describe(GcodeStatus status);
+constexpr std::size_t kGcodeMaxLine = 80;  // characters, GRBL's line buffer
 
 // Little-endian stores for frame payloads.
 inline void put_u16(std::uint8_t* p, std::uint16_t v) {

@@ -29,9 +29,14 @@ struct McuRun {
   std::uint32_t static_bytes = 0, job_bytes = 0, arena_used = 0, stack_bytes = 0;
   std::uint32_t ticks = 0, tick_hz = 0;  // run time on the board's timer
   std::string trap;                      // what trapped, if a 'T' frame came
-  // static data + bss + job + largest arena carved + stack high-water (bytes).
+  std::string gcode;                     // the 'G' frames' lines, in order
+  bool coprocessor = false;              // a 'C' frame came
+  wire::GcodeStatus gcode_status = wire::GcodeStatus::ok;
+  std::uint32_t gcode_lines = 0, gcode_marks = 0, gcode_capacity = 0, gcode_longest = 0;
+  std::uint32_t gcode_buffer_bytes = 0;  // pass buffers, carved beside the engine's arena
+  // static data + bss + job + largest arena carved + G-code pass buffers + stack high-water.
   std::uint64_t ram_bytes() const {
-    return std::uint64_t(static_bytes) + job_bytes + arena_used + stack_bytes;
+    return std::uint64_t(static_bytes) + job_bytes + arena_used + gcode_buffer_bytes + stack_bytes;
   }
 };
 

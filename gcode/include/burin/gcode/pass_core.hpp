@@ -197,4 +197,124 @@ void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, d
   close();
 }
 
+// A cleaned spine (clean_spine()): n points, widths (mm) and arc lengths (mm).
+struct SpineView {
+  const Vec2* p;
+  const double* w;
+  const double* s;
+  std::size_t n;
+};
+
+// How far point v lies outside the mark's outline (negative inside): distance to the spine
+// minus half the local width, over spine segments with arc length in [s_lo, s_hi].
+inline double outside_outline(const SpineView& sp, Vec2 v, double s_lo, double s_hi) {
+  double best = 1e300;
+  // Only the segments in the arc-length window (binary search to its start).
+  const double* first = std::upper_bound(sp.s, sp.s + sp.n, s_lo);
+  const std::size_t from = first == sp.s ? 0 : std::size_t(first - sp.s) - 1;
+  for (std::size_t i = from; i + 1 < sp.n && sp.s[i] <= s_hi; ++i) {
+    const Vec2 d = sp.p[i + 1] - sp.p[i];
+    const double len2 = dot(d, d);
+    const double t = len2 > 0 ? std::clamp(dot(v - sp.p[i], d) / len2, 0.0, 1.0) : 0;
+    const double w = sp.w[i] + (sp.w[i + 1] - sp.w[i]) * t;
+    best = std::min(best, distance(v, sp.p[i] + d * t) - w / 2);
+  }
+  return best;
+}
+
+// The straight pen-down move a -> b keeps its centre line inside the outline (sampled every
+// quarter nib width; at most 256 samples).
+inline bool join_inside(const SpineView& sp, Vec2 a, double sa, Vec2 b, double sb, double w_max,
+                        double nib) {
+  const double lo = std::min(sa, sb) - w_max, hi = std::max(sa, sb) + w_max;
+  const double len = distance(a, b);
+  if (len > std::abs(sb - sa) + 2 * w_max) return false;  // not a local move
+  const int samples = std::clamp(int(len / (nib / 4)) + 2, 3, 256);
+  for (int k = 0; k < samples; ++k)
+    if (outside_outline(sp, lerp(a, b, double(k) / (samples - 1)), lo, hi) > 1e-6) return false;
+  return true;
+}
+
+// One drawn stretch of a pass inside a flat point buffer, with the spine arc length at its
+// first and last point.
+struct Piece {
+  std::size_t begin = 0, count = 0;
+  double s0 = 0, s1 = 0;
+};
+
+// Collects one pass's stretches from clip_pass() (add / close) into caller buffers: a stretch
+// keeps points more than 1e-9 mm apart and is kept when it has two or more. A pass over n
+// spine points gives at most 2 (n - 1) points and n - 1 stretches.
+struct PassPieces {
+  Vec2* points;
+  std::size_t point_capacity;
+  Piece* pieces;
+  std::size_t piece_capacity;
+  std::size_t point_count = 0, piece_count = 0;
+  bool overflow = false;  // a buffer was full: the pass is incomplete
+  Piece cur{};
+
+  void clear() { point_count = piece_count = 0, cur = Piece{}; }
+  void add(Vec2 v, double s, double) {
+    if (cur.count == 0) cur.begin = point_count, cur.s0 = s;
+    if (cur.count == 0 || distance(points[point_count - 1], v) > 1e-9) {
+      if (point_count == point_capacity) {
+        overflow = true;
+        return;
+      }
+      points[point_count++] = v;
+      ++cur.count;
+    }
+    cur.s1 = s;
+  }
+  void close() {
+    if (cur.count >= 2) {
+      if (piece_count < piece_capacity)
+        pieces[piece_count++] = cur;
+      else
+        overflow = true;
+    } else if (cur.count == 1) {
+      point_count = cur.begin;  // a lone point is no stretch
+    }
+    cur = Piece{};
+  }
+};
+
+// Serpentine chaining (docs/planning.md): whole passes alternate direction — a pass whose end
+// is nearer where the chain stopped is walked from its last piece back to its first — and each
+// piece is appended while the joining move stays inside the mark; otherwise the pen lifts for
+// that short hop only. The sink gets begin(), point(v) per point, end() per pen-down path.
+struct Chain {
+  bool open = false;
+  Vec2 back{};
+  double s = 0;
+
+  template <class Sink>
+  void pass(const SpineView& sp, const PassPieces& pp, double w_max, double nib, Sink& sink) {
+    if (pp.piece_count == 0) return;
+    const std::size_t last = pp.piece_count - 1;
+    const bool backward = open && std::abs(pp.pieces[last].s1 - s) < std::abs(pp.pieces[0].s0 - s);
+    for (std::size_t j = 0; j <= last; ++j) {
+      const Piece& pc = pp.pieces[backward ? last - j : j];
+      const Vec2* pts = pp.points + pc.begin;
+      const Vec2 front = backward ? pts[pc.count - 1] : pts[0];
+      const double s0 = backward ? pc.s1 : pc.s0, s1 = backward ? pc.s0 : pc.s1;
+      if (open && !join_inside(sp, back, s, front, s0, w_max, nib)) {
+        sink.end();
+        open = false;
+      }
+      if (!open) sink.begin();
+      open = true;
+      for (std::size_t i = 0; i < pc.count; ++i) sink.point(pts[backward ? pc.count - 1 - i : i]);
+      back = backward ? pts[0] : pts[pc.count - 1];
+      s = s1;
+    }
+  }
+  template <class Sink>
+  void finish(Sink& sink) {
+    if (open) sink.end();
+    open = false;
+  }
+};
+
 }  // namespace burin::pass_core

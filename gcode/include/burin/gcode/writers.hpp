@@ -38,6 +38,15 @@ std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machi
 // pen's nib width (the real pen: not scaled with the drawing), mm.
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out);
 
+// The profile's fixed GRBL lines for a device that writes the moves itself (the firmware's
+// G-code co-processor, docs/firmware.md), as write_gcode() writes them from a fresh modal
+// state, '\n'-separated: start (units, absolute, pen up), pen down, pen up, end (home).
+// Throws as write_gcode() does when the plan does not fit.
+struct GrblFixedLines {
+  std::string start, pen_down, pen_up, end;
+};
+GrblFixedLines grbl_fixed_lines(const Plan& plan, const MachineProfile& machine);
+
 // Writes the lines, each followed by '\n', atomically (burin::write_file_atomically).
 void save_lines(const std::string& path, const std::vector<OutputLine>& lines);
 // Total bytes of the lines including one '\n' each.

@@ -1,0 +1,212 @@
+#include "gcode_out.hpp"
+
+#include <cstring>
+
+#include "frames.hpp"
+
+namespace burin::fw {
+
+namespace {
+using wire::GcodeStatus;
+
+constexpr std::size_t align8(std::size_t n) {
+  return (n + 7) / 8 * 8;
+}
+
+Vec2 affine(const double* a, Vec2 v) {
+  return {a[0] * v.x + a[1] * v.y + a[4], a[2] * v.x + a[3] * v.y + a[5]};
+}
+
+// Carves n objects of T, 8-aligned, from the memory left.
+template <class T>
+T* carve(std::uint8_t*& at, std::size_t n) {
+  T* p = reinterpret_cast<T*>(at);
+  at += align8(n * sizeof(T));
+  return p;
+}
+}  // namespace
+
+std::size_t GcodeOut::bytes_needed(const JobGcode& g) {
+  const std::size_t n = g.mark_points;
+  // The mark; spine, widths, arc lengths; offsets, margins, offset curve; directions, segment
+  // lengths, arc lengths; one pass's stretches (2 n points, n pieces), each 8-aligned.
+  return align8(n * sizeof(MarkPoint)) + align8(n * sizeof(Vec2)) * 4 + align8(n * 8) * 6 +
+         align8(2 * n * sizeof(Vec2)) + align8(n * sizeof(pass_core::Piece));
+}
+
+GcodeStatus GcodeOut::begin(const JobGcode& g, std::uint8_t* memory, std::size_t bytes) {
+  g_ = g;
+  const std::size_t n = g.mark_points;
+  if (bytes < bytes_needed(g)) return status_ = GcodeStatus::no_room;
+  buffer_bytes_ = static_cast<std::uint32_t>(bytes_needed(g));
+  std::uint8_t* at = memory;
+  mark_.reset(carve<MarkPoint>(at, n), n);
+  p_ = carve<Vec2>(at, n);
+  w_ = carve<double>(at, n);
+  s_ = carve<double>(at, n);
+  scratch_.offsets = carve<double>(at, n);
+  scratch_.f = carve<double>(at, n);
+  scratch_.q = carve<Vec2>(at, n);
+  scratch_.offset.dir = carve<Vec2>(at, n);
+  scratch_.offset.seg = carve<double>(at, n);
+  scratch_.offset.arc = carve<double>(at, n);
+  pieces_.points = carve<Vec2>(at, 2 * n);
+  pieces_.point_capacity = 2 * n;
+  pieces_.pieces = carve<pass_core::Piece>(at, n);
+  pieces_.piece_capacity = n;
+  text(g_.start);
+  return status_;
+}
+
+void GcodeOut::text(const char* lines) {
+  const std::size_t n = std::strlen(lines);
+  if (n == 0 || status_ != GcodeStatus::ok) return;
+  for (std::size_t i = 0; i < n; ++i)
+    if (lines[i] == '\n') ++lines_;
+  Frame f(wire::FrameType::gcode, static_cast<std::uint32_t>(n + 1));
+  f.bytes(reinterpret_cast<const std::uint8_t*>(lines), n);
+  f.u8('\n');
+  ++lines_;
+}
+
+void GcodeOut::send_line() {
+  if (status_ != GcodeStatus::ok) return;
+  if (line_.push_back('\n') != FixedStatus::ok) {
+    status_ = GcodeStatus::line_too_long;
+    return;
+  }
+  Frame f(wire::FrameType::gcode, static_cast<std::uint32_t>(line_.size()));
+  f.bytes(reinterpret_cast<const std::uint8_t*>(line_.data()), line_.size());
+  line_.clear();
+  ++lines_;
+}
+
+namespace {
+// Appends a number with `decimals` fixed decimals, trailing zeros dropped (like the host's
+// format_number; "-0" is written 0). Soft-float only for the scaling: no printf, no heap.
+bool put_number(FixedVector<char>& out, double v, std::uint32_t decimals) {
+  std::uint64_t scale = 1;
+  for (std::uint32_t i = 0; i < decimals; ++i) scale *= 10;
+  const bool negative = v < 0;
+  const double a = (negative ? -v : v) * double(scale) + 0.5;
+  if (!(a < 9.0e18)) return false;
+  std::uint64_t m = static_cast<std::uint64_t>(a);
+  std::uint32_t places = decimals;
+  while (places > 0 && m % 10 == 0) m /= 10, --places;
+  char digits[24];
+  int k = 0;
+  for (std::uint32_t i = 0; i < places; ++i) digits[k++] = char('0' + m % 10), m /= 10;
+  if (places > 0) digits[k++] = '.';
+  do digits[k++] = char('0' + m % 10), m /= 10;
+  while (m > 0);
+  bool zero = true;
+  for (int i = 0; i < k; ++i) zero = zero && (digits[i] == '0' || digits[i] == '.');
+  bool ok = !(negative && !zero) || out.push_back('-') == FixedStatus::ok;
+  while (k > 0) ok = ok && out.push_back(digits[--k]) == FixedStatus::ok;
+  return ok;
+}
+
+bool put_text(FixedVector<char>& out, const char* t) {
+  bool ok = true;
+  for (; *t; ++t) ok = ok && out.push_back(*t) == FixedStatus::ok;
+  return ok;
+}
+}  // namespace
+
+void GcodeOut::move(const char* word, Vec2 sheet, double feed) {
+  const Vec2 m = affine(g_.machine, sheet);
+  bool ok = put_text(line_, word) && put_text(line_, " X") && put_number(line_, m.x, g_.decimals) &&
+            put_text(line_, " Y") && put_number(line_, m.y, g_.decimals);
+  if (feed > 0) ok = ok && put_text(line_, " F") && put_number(line_, feed, 0);
+  if (!ok) {
+    line_.clear();
+    status_ = GcodeStatus::line_too_long;
+    return;
+  }
+  send_line();
+}
+
+void GcodeOut::begin_path() {
+  path_points_ = 0;
+}
+
+void GcodeOut::point(Vec2 v) {
+  if (path_points_++ == 0) {
+    move(g_.rapid_travel ? "G0" : "G1", v, g_.rapid_travel ? 0 : g_.travel_feed);
+    text(g_.pen_down);
+    move("G1", v, g_.draw_feed);
+  } else {
+    move("G1", v, 0);
+  }
+}
+
+void GcodeOut::end_path() {
+  text(g_.pen_up);
+}
+
+void GcodeOut::draw_passes(std::size_t n, double w_max) {
+  const double nib = g_.nib_width;
+  const int passes = pass_core::pass_count(w_max, nib, g_.passes_option);
+  const pass_core::SpineView view{p_, w_, s_, n};
+  struct Sink {  // pass_core::Chain's pen-down paths, as lines
+    GcodeOut& out;
+    void begin() { out.begin_path(); }
+    void point(Vec2 v) { out.point(v); }
+    void end() { out.end_path(); }
+  } sink{*this};
+  pass_core::Chain chain;
+  for (int k = 0; k < passes; ++k) {
+    pieces_.clear();
+    pass_core::clip_pass(
+        p_, w_, s_, n, pass_core::pass_offset(k, passes, w_max, nib), k == (passes - 1) / 2, nib,
+        scratch_, [&](Vec2 v, double s, double o) { pieces_.add(v, s, o); },
+        [&] { pieces_.close(); });
+    if (pieces_.overflow) {  // cannot happen within pass_core's bounds; a status if it does
+      status_ = GcodeStatus::mark_too_long;
+      return;
+    }
+    chain.pass(view, pieces_, w_max, nib, sink);
+  }
+  chain.finish(sink);
+}
+
+void GcodeOut::mark(const MarkView& m) {
+  if (status_ != GcodeStatus::ok) return;
+  if (m.count > longest_) longest_ = static_cast<std::uint32_t>(m.count);
+  mark_.clear();
+  for (std::size_t i = 0; i < m.count; ++i) {
+    const Vec2 v = affine(g_.place, {m.points[i].x, m.points[i].y});
+    if (mark_.push_back({v.x, v.y, m.points[i].width * g_.width_scale}) != FixedStatus::ok) {
+      status_ = GcodeStatus::mark_too_long;
+      return;
+    }
+  }
+  const std::size_t n = pass_core::clean_spine(mark_.data(), mark_.size(), p_, w_, s_);
+  if (n == 0) return;
+  ++marks_;
+  double w_max = 0;
+  for (std::size_t i = 0; i < n; ++i) w_max = w_[i] > w_max ? w_[i] : w_max;
+  if (n == 1 || !(w_max > 0)) {  // a dot, or no width data: the spine itself
+    begin_path();
+    for (std::size_t i = 0; i < n; ++i) point(p_[i]);
+    end_path();
+    return;
+  }
+  draw_passes(n, w_max);
+}
+
+GcodeStatus GcodeOut::finish() {
+  text(g_.end);
+  Frame f(wire::FrameType::coprocessor, 24);
+  f.u8(static_cast<std::uint8_t>(status_));
+  f.u8(0);
+  f.u16(0);
+  f.u32(lines_);
+  f.u32(marks_);
+  f.u32(g_.mark_points);
+  f.u32(longest_);
+  f.u32(buffer_bytes_);
+  return status_;
+}
+
+}  // namespace burin::fw
