@@ -49,10 +49,6 @@ std::vector<std::uint8_t> read_binary(const std::string& path) {
   return bytes;
 }
 
-Vec2 apply_affine(const double* a, Vec2 v) {
-  return {a[0] * v.x + a[1] * v.y + a[4], a[2] * v.x + a[3] * v.y + a[5]};
-}
-
 // The 2 x 3 affine map through f's images of (0, 0), (1, 0), (0, 1); f must be affine (checked
 // at a fourth point, 1e-9 mm).
 template <class F>

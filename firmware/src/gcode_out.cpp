@@ -13,10 +13,6 @@ constexpr std::size_t align8(std::size_t n) {
   return (n + 7) / 8 * 8;
 }
 
-Vec2 affine(const double* a, Vec2 v) {
-  return {a[0] * v.x + a[1] * v.y + a[4], a[2] * v.x + a[3] * v.y + a[5]};
-}
-
 // Carves n objects of T, 8-aligned, from the memory left.
 template <class T>
 T* carve(std::uint8_t*& at, std::size_t n) {
@@ -114,7 +110,7 @@ bool put_text(FixedVector<char>& out, const char* t) {
 }  // namespace
 
 void GcodeOut::move(const char* word, Vec2 sheet, double feed) {
-  const Vec2 m = affine(g_.machine, sheet);
+  const Vec2 m = apply_affine(g_.machine, sheet);
   bool ok = put_text(line_, word) && put_text(line_, " X") && put_number(line_, m.x, g_.decimals) &&
             put_text(line_, " Y") && put_number(line_, m.y, g_.decimals);
   if (feed > 0) ok = ok && put_text(line_, " F") && put_number(line_, feed, 0);
@@ -175,7 +171,7 @@ void GcodeOut::mark(const MarkView& m) {
   if (m.count > longest_) longest_ = static_cast<std::uint32_t>(m.count);
   mark_.clear();
   for (std::size_t i = 0; i < m.count; ++i) {
-    const Vec2 v = affine(g_.place, {m.points[i].x, m.points[i].y});
+    const Vec2 v = apply_affine(g_.place, {m.points[i].x, m.points[i].y});
     if (mark_.push_back({v.x, v.y, m.points[i].width * g_.width_scale}) != FixedStatus::ok) {
       status_ = GcodeStatus::mark_too_long;
       return;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "aligned_job.hpp"
 #include "burin/core/engine.hpp"
 #include "burin/core/hatch.hpp"
 #include "burin/core/job.hpp"
@@ -22,16 +23,6 @@ namespace {
 std::string scene_file(const char* name) {
   return std::string(BURIN_SOURCE_DIR) + "/configs/scenes/" + name;
 }
-
-// Job bytes in an 8-aligned buffer, as the firmware receives them.
-struct Aligned {
-  std::vector<double> storage;
-  std::size_t size;
-  explicit Aligned(const std::vector<std::uint8_t>& b) : storage(b.size() / 8 + 1), size(b.size()) {
-    std::memcpy(storage.data(), b.data(), b.size());
-  }
-  std::uint8_t* data() { return reinterpret_cast<std::uint8_t*>(storage.data()); }
-};
 
 void collect(void* ctx, const MarkView& v) {
   static_cast<std::vector<Mark>*>(ctx)->push_back(owned_mark(v));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "aligned_job.hpp"
 #include "burin/core/job.hpp"
 #include "burin/core/job_writer.hpp"
 #include "burin/core/scene_io.hpp"
@@ -17,15 +18,6 @@ namespace {
 Scene default_scene() {
   return load_scene(std::string(BURIN_SOURCE_DIR) + "/configs/scenes/default.json");
 }
-
-struct Aligned {  // 8-aligned, as the firmware's job buffer
-  std::vector<double> storage;
-  std::size_t size;
-  explicit Aligned(const std::vector<std::uint8_t>& b) : storage(b.size() / 8 + 1), size(b.size()) {
-    std::memcpy(storage.data(), b.data(), b.size());
-  }
-  std::uint8_t* data() { return reinterpret_cast<std::uint8_t*>(storage.data()); }
-};
 
 // A damaged field with a correct CRC, so the section checks (not the CRC) must refuse it.
 void recrc(std::vector<std::uint8_t>& b) {

@@ -111,6 +111,11 @@ struct JobGcode {
   const char* end = "";       // after the last mark (home)
 };
 
+// The section's 2 x 3 maps applied: [a0 a1; a2 a3] v + [a4 a5].
+inline Vec2 apply_affine(const double* a, Vec2 v) {
+  return {a[0] * v.x + a[1] * v.y + a[4], a[2] * v.x + a[3] * v.y + a[5]};
+}
+
 struct JobHeader {
   std::uint16_t version = 0;
   std::uint32_t total_bytes = 0;
