@@ -25,8 +25,9 @@ T* carve(std::uint8_t*& at, std::size_t n) {
 std::size_t GcodeOut::bytes_needed(const JobGcode& g) {
   const std::size_t n = g.mark_points;
   // The mark; spine, widths, arc lengths; offsets, margins, offset curve; directions, segment
-  // lengths, arc lengths; one pass's stretches (2 n points, n pieces), each 8-aligned.
-  return align8(n * sizeof(MarkPoint)) + align8(n * sizeof(Vec2)) * 4 + align8(n * 8) * 6 +
+  // lengths, arc lengths; one pass's stretches (2 n points, n pieces), each 8-aligned: what
+  // begin() carves.
+  return align8(n * sizeof(MarkPoint)) + align8(n * sizeof(Vec2)) * 3 + align8(n * 8) * 6 +
          align8(2 * n * sizeof(Vec2)) + align8(n * sizeof(pass_core::Piece));
 }
 
@@ -50,6 +51,9 @@ GcodeStatus GcodeOut::begin(const JobGcode& g, std::uint8_t* memory, std::size_t
   pieces_.point_capacity = 2 * n;
   pieces_.pieces = carve<pass_core::Piece>(at, n);
   pieces_.piece_capacity = n;
+  // bytes_needed() and the carving above must agree; never write past the reservation.
+  if (static_cast<std::size_t>(at - memory) != bytes_needed(g))
+    return status_ = GcodeStatus::no_room;
   text(g_.start);
   return status_;
 }
