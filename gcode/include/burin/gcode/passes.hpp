@@ -4,7 +4,8 @@
 // along the spine's normals and is drawn only where |o_k| + p/2 <= w(s)/2. The centre pass
 // (k = floor((n-1)/2)) is drawn wherever w > 0, its offset shrinking to fit, so the taper
 // shows: outer passes drop out toward the tips. Passes alternate direction (serpentine) and are
-// chained into one pen-down path where the joining move stays inside the mark.
+// chained into one pen-down path where the joining move stays inside the mark. The maths is
+// pass_core.hpp's, shared with the firmware's G-code co-processor.
 #pragma once
 #include <utility>
 #include <vector>
