@@ -2,7 +2,8 @@
 // it with a JobStatus or yields shapes whose every array lies inside the buffer; an accepted
 // job's shapes also go through engine_bytes_needed(), which reads all of them. ASan checks the
 // "inside the buffer" part. The CRC would make nearly every mutation a bad_crc, so inputs
-// starting with "BJOB" get their CRC fixed first and the fuzzer reaches the record checks.
+// starting with "BJOB" get their CRC fixed first and the fuzzer reaches the record checks and
+// the G-code section's.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -45,5 +46,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (burin::Vec2 p : curve) (void)p;
   }
   if (n != h.shape_count) __builtin_trap();  // check_job accepted what JobShapes cannot walk
+  // The G-code section: accepted by check_job means readable, texts NUL-terminated inside.
+  burin::JobGcode g;
+  if ((h.sections & burin::kJobSectionGcode) && !burin::read_job_gcode(b, h, g)) __builtin_trap();
+  if (h.sections & burin::kJobSectionGcode)
+    for (const char* t : {g.start, g.pen_down, g.pen_up, g.end})
+      if (std::strlen(t) >= burin::kJobMaxGcodeText) __builtin_trap();
   return 0;
 }
