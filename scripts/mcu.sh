@@ -25,7 +25,7 @@ while (($#)); do
       [ $# -ge 2 ] || usage; pack_args+=("$1" "$2"); shift 2 ;;
     --gcode) gcode=1; pack_args+=("$1"); shift ;;
     --fit|--center|--center=*) pack_args+=("$1"); shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) usage ;;
     *) [ -z "$scene" ] || usage; scene=$1; shift ;;
   esac
