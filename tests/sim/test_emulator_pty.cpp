@@ -232,6 +232,11 @@ TEST(EmulatorPty, SoftwareXonXoffSenderPausesOnXoff) {
       if (c == 0x11) stopped = false;
     }
     if (stopped) continue;
+    // A real UART holds a few bytes in flight; the pty holds kilobytes, and a starved emulator
+    // thread (a loaded machine) would let them pile up behind the XOFF margin. Keep at most
+    // 32 bytes unread, as a wire would.
+    for (int i = 0; i < 1000 && static_cast<long>(p) - emu->stats().bytes_received > 32; ++i)
+      std::this_thread::sleep_for(1ms);
     host.write_all(job.substr(p, 16));
     p += 16;
     std::this_thread::sleep_for(2ms);  // the host's own pace (~8 KB/s)
