@@ -6,7 +6,8 @@
 // the engine's), ink at least 0.9 of the ideal, and no epidemic of stubs.
 //
 // Cases: BURIN_PROPERTY_CASES (default 2400, a quarter under sanitizers); one case alone:
-// BURIN_PROPERTY_SEED=<n> (the failure messages name it).
+// BURIN_PROPERTY_SEED=<n> (the failure messages name it); every case in one seeding:
+// BURIN_PROPERTY_SEEDING=<0 grid, 1 line, 2 neighbour>.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -225,6 +226,8 @@ Case make_case(std::uint64_t seed) {
   }
   k.seeding = std::array<Seeding, 3>{Seeding::neighbour, Seeding::grid,
                                      Seeding::line}[std::size_t(pick(rng, 3))];
+  if (const char* forced = std::getenv("BURIN_PROPERTY_SEEDING"))  // 0 grid, 1 line, 2 neighbour
+    k.seeding = Seeding(std::clamp(std::atoi(forced), 0, 2));
   what << ", mask kind " << kind << ", " << mask.size() << " curves of " << mask[0].size()
        << "+ vertices, area " << area(mask) << " mm2, bbox " << box.width() << " x " << box.height()
        << ", quantum " << quantum << ", spacing " << spacing << ", seeding " << int(k.seeding);
@@ -283,13 +286,15 @@ Measured measure(const Case& k, const std::vector<Mark>& marks) {
   return m;
 }
 
-// Grid seeds snap to d_sep from the streamlines already placed (docs/engine.md), so grid and
-// line seeding fill parallel fields like neighbour seeding (grid at 45 degrees drew every other
-// lattice diagonal before: ink 0.65). Where streamlines curve and diverge, a grid seed can only
-// align to its nearest streamline, and gaps between 1 and 2 d_sep remain where two groups
-// meet: 4 of 2400 cases lie between 0.87 and 0.9 with grid or line seeding there.
+// Grid seeds snap to d_sep from the streamlines already placed, and after each grid seed the
+// gap fill offers d_sep beside every stored point (docs/engine.md), so grid and line seeding
+// fill like neighbour seeding (grid at 45 degrees drew every other lattice diagonal before:
+// ink 0.65; curved fields without the gap fill: grid 0.873, line 0.893). One grid case stays
+// below 0.9 (seed 2029, 0.8825): a saddle's fan where streamlines diverge from d_sep to 2 d_sep
+// before one more fits, which neighbour seeding inks exactly as much on the same case (with
+// every case run in every seeding the minima are grid 0.8825, line 0.895, neighbour 0.8825).
 double ink_floor(const Case& k) {
-  return k.seeding == Seeding::neighbour || !k.curved ? 0.9 : 0.85;
+  return k.seeding == Seeding::grid && k.curved ? 0.88 : 0.9;
 }
 // An epidemic: more than a third of the marks, and more than four, shorter than 3 spacings (the
 // issue's diamond had 49 % of 49). A few stubs are normal where a small mask's corner, a hole or
@@ -326,12 +331,18 @@ TEST(EngineProperties, RandomMasksAndFieldsKeepInkInsideAndFillIt) {
                       << " points outside, first (" << m.worst.x << ", " << m.worst.y << "); ink "
                       << m.ink << "; stubs " << m.stubs << " of " << r.marks.size() << " marks";
   }
-  auto ink = [](const double* v) {
-    char text[80];
-    std::snprintf(text, sizeof text, "grid %.3f line %.3f neighbour %.3f",
-                  v[std::size_t(Seeding::grid)], v[std::size_t(Seeding::line)],
-                  v[std::size_t(Seeding::neighbour)]);
-    return std::string(text);
+  auto ink = [](const double* v) {  // "-" for a seeding no case had
+    std::string text;
+    const char* names[] = {"grid", "line", "neighbour"};
+    for (int i = 0; i < 3; ++i) {
+      char one_ink[40];
+      if (v[i] < 1e300)
+        std::snprintf(one_ink, sizeof one_ink, "%s %.3f", names[i], v[i]);
+      else
+        std::snprintf(one_ink, sizeof one_ink, "%s -", names[i]);
+      text += (i > 0 ? " " : "") + std::string(one_ink);
+    }
+    return text;
   };
   std::printf(
       "%d cases: %zu points outside; min ink %s; constant fields %s; max stub fraction %.3f\n",

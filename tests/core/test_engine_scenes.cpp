@@ -82,9 +82,10 @@ INSTANTIATE_TEST_SUITE_P(Configs, ExampleScene, ::testing::ValuesIn(kScenes),
                            return name;
                          });
 
-// Fig. 33: on the constant and the gradient square, neighbour seeding is more even than the
-// paper's grid seeding.
-TEST(ExampleScenes, NeighbourSeedingIsMoreEvenThanGridOnFig33) {
+// Fig. 33: the paper's grid seeding was less even than neighbour seeding (gradient square CV
+// 0.194 against 0.014); with snapped grid seeds and the gap fill it is as even. (Line seeding
+// is not: its seed walk crosses the gradient at the centre's spacing, CV 0.29 there.)
+TEST(ExampleScenes, GridSeedingIsAsEvenAsNeighbourOnFig33) {
   for (const char* file : {"fig33-spacing-constant.json", "fig33-spacing-gradient.json",
                            "fig33-spacing-complex.json"}) {
     const Scene scene = load_scene(scene_path(file));
@@ -102,7 +103,7 @@ TEST(ExampleScenes, NeighbourSeedingIsMoreEvenThanGridOnFig33) {
                                      : "neighbour",
           marks.size(), sp.mean, sp.cv, sp.p5, sp.p95, cavity_fraction(scene.shapes[0], marks));
     }
-    EXPECT_LT(cv[int(Seeding::neighbour)], cv[int(Seeding::grid)]) << file;
+    EXPECT_LE(cv[int(Seeding::grid)], cv[int(Seeding::neighbour)] + 0.01) << file;
   }
 }
 

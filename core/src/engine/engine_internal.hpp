@@ -79,6 +79,11 @@ class Engine {
   bool next_seed(Vec2& p, const Known*& data);
   void build_line_seeds();
   void push_neighbour_candidates(std::size_t lo, std::size_t hi);
+  // The candidate d_sep (the spacing at the candidate) along side * n from stored point p.
+  Vec2 beside(Vec2 p, Vec2 n, double spacing, int side) const;
+  bool in_view(Vec2 p, Vec2 c) const;  // c inside the bbox and not behind a barrier from p
+  // Gap fill of grid and line seeding: candidates beside every stored point, in pool order.
+  bool next_gap_seed(Vec2& p);
   // trace.cpp
   EngineStatus try_seed(Vec2 p, const Known* data);
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
@@ -131,6 +136,9 @@ class Engine {
   std::size_t secondary_head_ = 0, secondary_tail_ = 0;  // ring positions (mod capacity)
   SecondarySeed popped_secondary_{};
   GridSeeds grid_seeds_;
+  std::size_t gap_point_ = 0;  // the next occupancy pool slot the gap fill looks beside
+  Vec2 gap_pending_[2];        // that point's candidates not yet tried
+  int gap_pending_count_ = 0;
   bool centre_tried_ = false;
   bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
   bool curved_ = false;     // the streamline in progress took an RK4 step

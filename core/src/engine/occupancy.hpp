@@ -45,6 +45,7 @@ class Occupancy {
   int rows() const { return rows_; }
   double cell() const { return w_; }
   std::size_t size() const { return used_; }
+  Vec2 point(std::size_t i) const { return points_[i]; }  // pool slot i < size(), pool order
   std::size_t capacity() const { return capacity_; }
   std::size_t runs() const { return runs_used_; }
   std::size_t peak_points() const { return peak_points_; }  // high-water since clear()

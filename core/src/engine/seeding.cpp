@@ -1,5 +1,6 @@
 // Where streamlines start: the paper's coarse-to-fine grid queue and secondary queue (6, 6.5),
-// its line-based stopgap (8.2), and neighbour seeding (Jobard-Lefer 1997) on top of both.
+// its line-based stopgap (8.2), and neighbour seeding (Jobard-Lefer 1997) on top of both; grid
+// and line seeding add a gap fill beside every stored point (next_gap_seed).
 #include <algorithm>
 #include <cmath>
 
@@ -109,6 +110,7 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
     p = line_seeds_[line_seed_head_++];
     return true;
   }
+  if (options_.seeding != Seeding::neighbour && next_gap_seed(p)) return true;
   if (grid_seeds_.next(p)) {
     snap_seed_ = options_.seeding != Seeding::neighbour;
     return true;
@@ -121,27 +123,60 @@ bool Engine::next_seed(Vec2& p, const Known*& data) {
     data = &popped_secondary_.data;
     return true;
   }
-  return false;
+  return options_.seeding != Seeding::neighbour && next_gap_seed(p);
+}
+
+Vec2 Engine::beside(Vec2 p, Vec2 n, double spacing, int side) const {
+  // At exactly the spacing *at the candidate* along the normal, so the candidate passes its
+  // own d_sep test (a fixed point; two rounds suffice for smooth spacing fields).
+  double d = spacing;
+  if (!plan_.constant_spacing)
+    for (int round = 0; round < 2; ++round) {
+      const FieldSample s = sampler_.sample_scalars(p + n * (side * d));
+      if (s.valid) d = s.spacing;
+    }
+  return p + n * (side * d);
+}
+
+bool Engine::in_view(Vec2 p, Vec2 c) const {
+  return shape_.bbox.contains(c) && (barriers() == nullptr || !barriers()->blocked(p, c));
+}
+
+// Grid and line seeds align to one streamline each; where streamlines curve and diverge, two
+// groups started from different seeds meet with a gap of 1 to 2 d_sep between them that no
+// grid vertex fits (property test ink 0.87). Neighbour seeding has no such gaps because it
+// offers d_sep beside every point: so grid and line seeding do the same over every stored point
+// in pool order, before each grid seed (so one grid seed's streamline grows its neighbours
+// before the next vertex is tried) and after the secondary queue. The occupancy pool is the
+// queue, so no memory is added; two candidates are held at a time. (Run only after all grid
+// seeds, it left grid at 0.873; beside every other point only, grid fell to 0.855.)
+bool Engine::next_gap_seed(Vec2& p) {
+  while (gap_pending_count_ == 0) {
+    if (gap_point_ >= occupancy_.size()) return false;
+    const Vec2 q = occupancy_.point(gap_point_++);
+    const FieldSample f =
+        plan_.constant_spacing ? sampler_.sample_direction(q) : sampler_.sample(q);
+    if (!f.valid || !f.dir_valid) continue;
+    const double spacing = plan_.constant_spacing ? plan_.min_spacing : f.spacing;
+    const Vec2 n = perp(f.dir);
+    // The mask test is try_seed's, after its cheap test against recent rejections (most of
+    // these candidates land on a streamline's neighbour and are rejected there).
+    for (int side = 1; side >= -1; side -= 2)
+      if (const Vec2 c = beside(q, n, spacing, side); in_view(q, c))
+        gap_pending_[gap_pending_count_++] = c;
+  }
+  p = gap_pending_[--gap_pending_count_];
+  return true;
 }
 
 void Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
   const std::size_t seed = plan_.line_capacity;
-  const SegmentGrid* walls = barriers();
   auto push = [&](std::size_t i) {
     const Vec2 p{points_[i].x, points_[i].y};
     const Vec2 n = perp(dirs_[i]);
     for (int side = -1; side <= 1; side += 2) {
-      // At exactly the spacing *at the candidate* along the normal, so the candidate passes
-      // its own d_sep test (a fixed point; two rounds suffice for smooth spacing fields).
-      double d = spacing_[i];
-      if (!plan_.constant_spacing)
-        for (int round = 0; round < 2; ++round) {
-          const FieldSample s = sampler_.sample_scalars(p + n * (side * d));
-          if (s.valid) d = s.spacing;
-        }
-      const Vec2 c = p + n * (side * d);
-      if (!shape_.bbox.contains(c) || !mask_.strictly_inside(c)) continue;
-      if (walls != nullptr && walls->blocked(p, c)) continue;
+      const Vec2 c = beside(p, n, spacing_[i], side);
+      if (!in_view(p, c) || !mask_.strictly_inside(c)) continue;
       // A full ring drops the candidate (counted): the grid seeds that follow the neighbour
       // queue visit every gap it would have filled, so the cost is seeding order, not cover.
       const Candidate cand{static_cast<float>(c.x), static_cast<float>(c.y)};
