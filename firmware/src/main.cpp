@@ -162,8 +162,8 @@ int main() {
   board_timer_start();
 #ifdef BURIN_FW_HEAP_SELFTEST
   // The heap trap's own test (tests/firmware): a call the linker cannot drop.
-  static void* volatile sink = nullptr;
-  sink = std::malloc(16);
+  void* volatile sink = std::malloc(16);
+  (void)sink;
 #endif
   JobHeader h;
   Totals totals;
