@@ -145,8 +145,6 @@ void GcodeOut::end_path() {
 }
 
 void GcodeOut::draw_passes(std::size_t n, double w_max) {
-  const double nib = g_.nib_width;
-  const int passes = pass_core::pass_count(w_max, nib, g_.passes_option);
   const pass_core::SpineView view{p_, w_, s_, n};
   struct Sink {  // pass_core::Chain's pen-down paths, as lines
     GcodeOut& out;
@@ -154,20 +152,10 @@ void GcodeOut::draw_passes(std::size_t n, double w_max) {
     void point(Vec2 v) { out.point(v); }
     void end() { out.end_path(); }
   } sink{*this};
-  pass_core::Chain chain;
-  for (int k = 0; k < passes; ++k) {
-    pieces_.clear();
-    pass_core::clip_pass(
-        p_, w_, s_, n, pass_core::pass_offset(k, passes, w_max, nib), k == (passes - 1) / 2, nib,
-        scratch_, [&](Vec2 v, double s, double o) { pieces_.add(v, s, o); },
-        [&] { pieces_.close(); });
-    if (pieces_.overflow) {  // cannot happen within pass_core's bounds; a status if it does
-      status_ = GcodeStatus::mark_too_long;
-      return;
-    }
-    chain.pass(view, pieces_, w_max, nib, sink);
-  }
-  chain.finish(sink);
+  // Cannot overflow within pass_core's bounds; a status if it does.
+  if (!pass_core::chain_passes(view, w_max, g_.nib_width, g_.passes_option, scratch_, pieces_,
+                               sink))
+    status_ = GcodeStatus::mark_too_long;
 }
 
 void GcodeOut::mark(const MarkView& m) {

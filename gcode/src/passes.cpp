@@ -122,18 +122,10 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
     void point(Vec2 v) { out.back().push_back(v); }
     void end() {}
   } sink{out};
-  pass_core::Chain chain;
-  const int passes = pass_count(w_max, nib, passes_option);
-  for (int k = 0; k < passes; ++k) {
-    pp.clear();
-    pass_core::clip_pass(
-        sp.p.data(), sp.w.data(), sp.s.data(), n, pass_offset(k, passes, w_max, nib),
-        k == (passes - 1) / 2, nib,
-        {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}},
-        [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
-    chain.pass(view, pp, w_max, nib, sink);
-  }
-  chain.finish(sink);
+  // Sized to pass_core's bounds, so no pass can overflow.
+  pass_core::chain_passes(
+      view, w_max, nib, passes_option,
+      {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}}, pp, sink);
   return out;
 }
 

@@ -48,16 +48,23 @@ struct Buffers {
   }
 };
 
+// The firmware's spine: pass_core::clean_spine into b; returns its point count, w_max its
+// largest width.
+std::size_t firmware_spine(const Mark& mark, Buffers& b, double& w_max) {
+  const std::size_t m = pass_core::clean_spine(mark.points.data(), mark.points.size(), b.p.data(),
+                                               b.w.data(), b.s.data());
+  w_max = 0;
+  for (std::size_t i = 0; i < m; ++i) w_max = std::max(w_max, b.w[i]);
+  return m;
+}
+
 // The most points and stretches any pass of the mark gives, with the given buffer capacities;
 // overflow set when a pass did not fit.
 void run_passes(const Mark& mark, double nib, std::size_t point_cap, std::size_t piece_cap,
                 std::size_t& most_points, std::size_t& most_pieces, bool& overflow) {
-  const std::size_t n = mark.points.size();
-  Buffers b(n);
-  const std::size_t m =
-      pass_core::clean_spine(mark.points.data(), n, b.p.data(), b.w.data(), b.s.data());
+  Buffers b(mark.points.size());
   double w_max = 0;
-  for (std::size_t i = 0; i < m; ++i) w_max = std::max(w_max, b.w[i]);
+  const std::size_t m = firmware_spine(mark, b, w_max);
   const int passes = pass_core::pass_count(w_max, nib, 0);
   pass_core::PassPieces pp{b.points.data(), point_cap, b.pieces.data(), piece_cap};
   most_points = most_pieces = 0;
@@ -112,18 +119,16 @@ TEST(PassCore, ABufferBelowThePassIsReportedNotOverrun) {
   }
 }
 
-// The chained paths of pass_core are the ones mark_passes() returns (the host planner's).
+// The firmware's way (pass_core's spine and chain_passes) gives the paths mark_passes() returns
+// (the host planner's).
 TEST(PassCore, ChainingThroughASinkGivesMarkPasses) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 50; ++trial) {
     const Mark mark = random_mark(rng, 3 + int(rng() % 40));
     const std::vector<Polyline> expected = mark_passes(mark, 0.3, 0);
-    const std::size_t n = mark.points.size();
-    Buffers b(n);
-    const std::size_t m =
-        pass_core::clean_spine(mark.points.data(), n, b.p.data(), b.w.data(), b.s.data());
+    Buffers b(mark.points.size());
     double w_max = 0;
-    for (std::size_t i = 0; i < m; ++i) w_max = std::max(w_max, b.w[i]);
+    const std::size_t m = firmware_spine(mark, b, w_max);
     if (m < 2 || !(w_max > 0)) continue;
     std::vector<Polyline> got;
     struct Sink {
@@ -134,17 +139,7 @@ TEST(PassCore, ChainingThroughASinkGivesMarkPasses) {
     } sink{got};
     pass_core::PassPieces pp{b.points.data(), b.points.size(), b.pieces.data(), b.pieces.size()};
     const pass_core::SpineView view{b.p.data(), b.w.data(), b.s.data(), m};
-    pass_core::Chain chain;
-    const int passes = pass_core::pass_count(w_max, 0.3, 0);
-    for (int k = 0; k < passes; ++k) {
-      pp.clear();
-      pass_core::clip_pass(
-          b.p.data(), b.w.data(), b.s.data(), m, pass_core::pass_offset(k, passes, w_max, 0.3),
-          k == (passes - 1) / 2, 0.3, b.scratch(),
-          [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
-      chain.pass(view, pp, w_max, 0.3, sink);
-    }
-    chain.finish(sink);
+    ASSERT_TRUE(pass_core::chain_passes(view, w_max, 0.3, 0, b.scratch(), pp, sink)) << trial;
     EXPECT_EQ(got, expected) << trial;
   }
 }

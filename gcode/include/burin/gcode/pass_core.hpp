@@ -317,4 +317,24 @@ struct Chain {
   }
 };
 
+// Every pass of a mark, clipped and chained into the sink: the one loop the host planner and
+// the firmware share. False when a pass overflowed `pp` (that pass and the rest are not drawn);
+// buffers of pass_core's bounds (2 (n - 1) points, n - 1 stretches) never overflow.
+template <class Sink>
+bool chain_passes(const SpineView& sp, double w_max, double nib, int passes_option,
+                  PassScratch scratch, PassPieces& pp, Sink& sink) {
+  Chain chain;
+  const int passes = pass_count(w_max, nib, passes_option);
+  for (int k = 0; k < passes; ++k) {
+    pp.clear();
+    clip_pass(
+        sp.p, sp.w, sp.s, sp.n, pass_offset(k, passes, w_max, nib), k == (passes - 1) / 2, nib,
+        scratch, [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
+    if (pp.overflow) return false;
+    chain.pass(sp, pp, w_max, nib, sink);
+  }
+  chain.finish(sink);
+  return true;
+}
+
 }  // namespace burin::pass_core
