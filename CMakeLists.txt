@@ -11,6 +11,7 @@ endif()
 
 option(BURIN_WERROR "Treat warnings as errors" OFF)
 option(BURIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BURIN_TSAN "Build with ThreadSanitizer (the thread suite, tests/CMakeLists.txt)" OFF)
 option(BURIN_TESTS "Build the test suites" ON)
 option(BURIN_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(BURIN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
@@ -33,6 +34,10 @@ if(BURIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(BURIN_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Threads REQUIRED)

@@ -35,6 +35,27 @@ burin_test_suite(plotter plotter burin::plotter burin::sim burin::gcode util)
 burin_test_suite(machine machine burin::machine)
 burin_test_suite(cli cli burin::core nlohmann_json::nlohmann_json)
 
+# The thread suite, for ThreadSanitizer (preset "tsan", scripts/sanitizers.sh): every test file
+# of sim and plotter that needs nothing of core, the planner or the burin executable — the
+# emulator's device thread, the GRBL and HP-GL streamers over ptys, ports and journals — in
+# one executable, so that the TSan build compiles none of core (CGAL, Eigen).
+if(BURIN_TSAN)
+  file(GLOB candidates CONFIGURE_DEPENDS sim/*.cpp plotter/*.cpp)
+  set(thread_sources)
+  foreach(f IN LISTS candidates)
+    file(STRINGS ${f} host_only REGEX "burin/(core|gcode)/|run_burin|e2e_support|BURIN_EXE")
+    if(NOT host_only)
+      list(APPEND thread_sources ${f})
+    endif()
+  endforeach()
+  add_executable(test_threads ${thread_sources})
+  target_link_libraries(test_threads PRIVATE burin::plotter burin::sim util PkgConfig::CAIRO
+    GTest::gtest GTest::gtest_main burin_warnings)
+  target_include_directories(test_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_threads PRIVATE BURIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BURIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endif()
+
 # docs/operations.md's field tables are the op registry's (scripts/gen-op-docs.sh writes them).
 add_executable(burin_op_docs docs/op_docs.cpp)
 target_link_libraries(burin_op_docs PRIVATE burin::core burin_warnings)

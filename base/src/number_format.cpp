@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 
+#include "burin/base/number_chars.hpp"
+
 namespace burin {
 
 void append_fixed(std::string& out, double value, int decimals) {
@@ -10,22 +12,19 @@ void append_fixed(std::string& out, double value, int decimals) {
   char buf[330];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed,
                                        std::clamp(decimals, 0, 17));
-  char* last = ec == std::errc{} ? end : buf;
-  if (std::find(buf, last, '.') != last) {
-    while (last[-1] == '0') --last;
-    if (last[-1] == '.') --last;
-  }
-  if (last - buf == 2 && buf[0] == '-' && buf[1] == '0') {
-    out += '0';
-    return;
-  }
-  out.append(buf, last);
+  out.append(buf, trim_fixed(buf, ec == std::errc{} ? end : buf));
 }
 
 std::string format_fixed(double value, int decimals) {
   std::string s;
   append_fixed(s, value, decimals);
   return s;
+}
+
+std::string format_short(double value) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 6);
+  return std::string(buf, ec == std::errc{} ? end : buf);
 }
 
 }  // namespace burin

@@ -13,6 +13,19 @@ double blend_falloff(double d, double radius) {
   return 1 - x * x * (3 - 2 * x);  // 1 - smoothstep: flat at the stroke, flat at the radius
 }
 
+std::vector<std::uint8_t> compute_dead_cells(const HatchingShape& shape, std::uint8_t splits) {
+  std::vector<std::uint8_t> dead(std::size_t(shape.cols) * std::size_t(shape.rows), 0);
+  for (std::size_t k = 0; k < shape.barriers.size(); ++k) {
+    const Polyline& barrier = shape.barriers[k];
+    if (k < shape.barrier_roles.size() && (shape.barrier_roles[k].flags & splits) == 0) continue;
+    for (std::size_t i = 1; i < barrier.size(); ++i)
+      dda_cells(barrier[i - 1], barrier[i], shape.bbox, shape.cols, shape.rows, [&](int c, int r) {
+        dead[std::size_t(r) * std::size_t(shape.cols) + std::size_t(c)] = 1;
+      });
+  }
+  return dead;
+}
+
 void apply_blend(HatchingShape& shape, const Blend& b) {
   StrokeConstraints k(shape);
   k.add(shape, b.stroke, b.value0, b.value1);

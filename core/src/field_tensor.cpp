@@ -40,6 +40,14 @@ BBox bbox_of(const Polyline& points) {
   return b;
 }
 
+BBox bbox_of(const std::vector<Polyline>& curves) {
+  BBox b{1e300, 1e300, -1e300, -1e300};
+  for (const Polyline& c : curves)
+    for (Vec2 p : c)
+      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+  return b;
+}
+
 void set_resolution_by_cell(HatchingShape& shape, double cell_mm) {
   // A field finer than this is never needed and a huge shape must not ask for billions of
   // cells: the cell grows until the longer side has at most kMaxFieldCellsPerSide cells.

@@ -10,6 +10,7 @@
 #include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
 #include "burin/core/job.hpp"
+#include "burin/core/shape_view_host.hpp"
 
 namespace burin {
 

@@ -50,8 +50,8 @@ BarrierRole read_barrier_role(const json& v, const At& at) {
     role.taper = number(*t, at / "taper");
     if (!(role.taper >= 0 && role.taper <= kMaxTaper))
       (at / "taper")
-          .fail("expected a taper length in mm, 0 ... " + format_number(kMaxTaper) + ", got " +
-                format_number(role.taper));
+          .fail("expected a taper length in mm, 0 ... " + format_short(kMaxTaper) + ", got " +
+                format_short(role.taper));
     if (role.taper > 0 && !stops)
       (at / "taper").fail("only a barrier that stops streamlines has marks ending on it to taper");
   }

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include "burin/base/number_format.hpp"
 
 #include "burin/core/scene.hpp"
 
@@ -36,7 +37,6 @@ struct At {
 };
 
 std::string type_name(const json& v);
-std::string format_number(double v);  // short, for messages
 
 // Fails unless v is an object whose keys are all in `allowed` (unknown keys are typos).
 void expect_keys(const json& v, const At& at, std::initializer_list<std::string_view> allowed);

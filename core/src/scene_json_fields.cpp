@@ -65,11 +65,11 @@ ScalarGrid scalar_field(const json& v, const At& at, int cols, int rows, double 
   auto checked = [&](const json& item, const At& where) {
     const double d = number(item, where);
     if (d < min_value)
-      where.fail("expected a value >= " + format_number(min_value) + " " + unit + ", got " +
-                 format_number(d));
+      where.fail("expected a value >= " + format_short(min_value) + " " + unit + ", got " +
+                 format_short(d));
     if (d > kMaxLength)
-      where.fail("expected a value <= " + format_number(kMaxLength) + " " + unit + ", got " +
-                 format_number(d));
+      where.fail("expected a value <= " + format_short(kMaxLength) + " " + unit + ", got " +
+                 format_short(d));
     return d;
   };
   if (v.is_number()) return ScalarGrid(cols, rows, checked(v, at));
@@ -97,8 +97,8 @@ TensorGrid direction_field(const json& v, const At& at, int cols, int rows) {
     // Counter-clockwise as seen on the page; the page's y axis points down.
     const double degrees = number(v, at);
     if (std::abs(degrees) > kMaxDegrees)
-      at.fail("expected degrees from -" + format_number(kMaxDegrees) + " to " +
-              format_number(kMaxDegrees) + ", got " + format_number(degrees));
+      at.fail("expected degrees from -" + format_short(kMaxDegrees) + " to " +
+              format_short(kMaxDegrees) + ", got " + format_short(degrees));
     const double a = degrees * std::numbers::pi / 180.0;
     return TensorGrid(cols, rows, tensor_of_direction({std::cos(a), -std::sin(a)}));
   }

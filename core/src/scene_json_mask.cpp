@@ -65,7 +65,7 @@ double signed_area(const Polyline& c) {
 }
 
 std::string where(Vec2 p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
+  return "(" + format_short(p.x) + ", " + format_short(p.y) + ")";
 }
 
 // Does segment s touch the closed box b (Liang-Barsky clipping, slightly padded)?
@@ -147,8 +147,8 @@ void check_node(const std::vector<Segment>& segments, const std::vector<Polyline
     const std::size_t pairs = ids.size() * (ids.size() - std::min<std::size_t>(ids.size(), 1)) / 2;
     if (pairs > budget)
       at.fail("mask curves too dense to check for intersections (over " +
-              std::to_string(ids.size()) + " edges within " + format_number(b.width()) + " x " +
-              format_number(b.height()) + " mm); simplify them");
+              std::to_string(ids.size()) + " edges within " + format_short(b.width()) + " x " +
+              format_short(b.height()) + " mm); simplify them");
     budget -= pairs;
     for (std::size_t p = 0; p < ids.size(); ++p)
       for (std::size_t q = p + 1; q < ids.size(); ++q) {

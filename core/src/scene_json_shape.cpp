@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "burin/core/fields.hpp"
 #include "burin/core/ops.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin::scene_json {
 
 namespace {
-
-BBox bbox_of(const std::vector<Polyline>& curves) {
-  BBox b{1e300, 1e300, -1e300, -1e300};
-  for (const Polyline& c : curves)
-    for (Vec2 p : c)
-      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-  return b;
-}
 
 BBox read_bbox(const json& v, const At& at) {
   if (!v.is_array() || v.size() != 4)
@@ -66,10 +59,10 @@ void check_points(const BBox& bbox, double spacing, double step_option, const At
   const double points = bbox.width() * bbox.height() / (spacing * step);
   if (points > kMaxMarkPoints)
     (at / (step_option > 0 ? "step" : "spacing"))
-        .fail("spacing " + format_number(spacing) + " mm and step " + format_number(step) +
-              " mm over a " + format_number(bbox.width()) + " x " + format_number(bbox.height()) +
-              " mm bbox need about " + format_number(points) + " mark points, above the limit of " +
-              format_number(kMaxMarkPoints) + " (bbox area / (spacing x step))");
+        .fail("spacing " + format_short(spacing) + " mm and step " + format_short(step) +
+              " mm over a " + format_short(bbox.width()) + " x " + format_short(bbox.height()) +
+              " mm bbox need about " + format_short(points) + " mark points, above the limit of " +
+              format_short(kMaxMarkPoints) + " (bbox area / (spacing x step))");
 }
 
 void check_budget(const HatchingShape& s, const At& at) {
@@ -95,8 +88,8 @@ double raw_min_spacing(const json* spacing) {
 double read_halo(const json& v, const At& at) {
   const double halo = number(v, at);
   if (!(halo >= 0 && halo <= kMaxHalo))
-    at.fail("expected a halo in mm, 0 ... " + format_number(kMaxHalo) + ", got " +
-            format_number(halo));
+    at.fail("expected a halo in mm, 0 ... " + format_short(kMaxHalo) + ", got " +
+            format_short(halo));
   return halo;
 }
 
@@ -164,19 +157,19 @@ HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool c
     s.step = number(*step, at / "step");
     if (s.step < kMinStep)
       (at / "step")
-          .fail("expected a step >= " + format_number(kMinStep) + " mm, got " +
-                format_number(s.step));
+          .fail("expected a step >= " + format_short(kMinStep) + " mm, got " +
+                format_short(s.step));
     if (s.step > kMaxLength)
       (at / "step")
-          .fail("expected a step <= " + format_number(kMaxLength) + " mm, got " +
-                format_number(s.step));
+          .fail("expected a step <= " + format_short(kMaxLength) + " mm, got " +
+                format_short(s.step));
     // Every mark has two points at least, one step apart: a step longer than the shape gives
     // no marks at all.
     const double size = creates ? 0 : std::hypot(s.bbox.width(), s.bbox.height());
     if (!creates && s.step > size)
       (at / "step")
-          .fail("a step of " + format_number(s.step) + " mm is longer than the shape (" +
-                format_number(size) + " mm across): no mark would have two points");
+          .fail("a step of " + format_short(s.step) + " mm is longer than the shape (" +
+                format_short(size) + " mm across): no mark would have two points");
   }
   if (const double early = raw_min_spacing(spacing); !creates && early >= kMinSpacing)
     check_points(s.bbox, early, s.step, at);
@@ -207,7 +200,7 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
   for (const char* key : {"width", "height"}) {
     const At at = root / "canvas" / key;
     const double d = number(require(canvas, root / "canvas", key), at);
-    if (!(d > 0)) at.fail("expected a positive size in mm, got " + format_number(d));
+    if (!(d > 0)) at.fail("expected a positive size in mm, got " + format_short(d));
     (key[0] == 'w' ? scene.canvas_width : scene.canvas_height) = d;
   }
   if (const json* o = find(doc, "occlusion")) {

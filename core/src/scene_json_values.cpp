@@ -44,12 +44,6 @@ std::string type_name(const json& v) {
   return "an unsupported value";
 }
 
-std::string format_number(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 void expect_keys(const json& v, const At& at, std::initializer_list<std::string_view> allowed) {
   if (!v.is_object()) at.fail("expected an object, got " + type_name(v));
   for (const auto& [key, value] : v.items()) {

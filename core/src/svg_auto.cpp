@@ -136,14 +136,6 @@ void outline_directions(HatchingShape& s) {
     }
 }
 
-BBox bbox_of_region(const std::vector<Polyline>& region) {
-  BBox b{1e300, 1e300, -1e300, -1e300};
-  for (const Polyline& c : region)
-    for (Vec2 p : c)
-      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-  return b;
-}
-
 // A fill's shapes: the base shape and its crosshatch layers, each layer with the spacing and
 // width the coverage model gives for the fill's tone at each cell. Empty when the fill is
 // white everywhere (it still occludes: the caller paints its region).
@@ -153,7 +145,7 @@ std::vector<HatchingShape> fill_shapes(const svg::PaintedFill& f, const InkPen& 
   base.name = f.name;
   base.pen = pen.number;
   base.mask = f.region;
-  base.bbox = bbox_of_region(f.region);
+  base.bbox = bbox_of(f.region);
   base.paint_layer = paint_layer;
   const double size = std::max(base.bbox.width(), base.bbox.height());
   // Fine enough for a gradient or an outline-parallel field, never finer than half a mm.
@@ -280,7 +272,7 @@ Scene parse_svg_auto(const std::string& text, const std::string& file,
       HatchingShape cover;
       cover.mask = stroke_area(drawing.strokes[drawing.order[i].index]);
       if (cover.mask.empty()) continue;
-      cover.bbox = bbox_of_region(cover.mask);
+      cover.bbox = bbox_of(cover.mask);
       cover.paint_layer = int(i);
       scene.shapes.push_back(std::move(cover));
       inked.push_back(0);
@@ -297,7 +289,7 @@ Scene parse_svg_auto(const std::string& text, const std::string& file,
       HatchingShape blank;
       blank.name = f.name;
       blank.mask = f.region;
-      blank.bbox = bbox_of_region(f.region);
+      blank.bbox = bbox_of(f.region);
       blank.paint_layer = int(i);
       shapes.push_back(std::move(blank));
       inked.push_back(0);

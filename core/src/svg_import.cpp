@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "burin/base/error.hpp"
+#include "burin/base/number_format.hpp"
 #include "burin/base/text_file.hpp"
 #include "burin/core/svg_import.hpp"
 #include "scene_json_detail.hpp"
@@ -52,9 +53,7 @@ Affine transform_of(const pugi::xml_node& el) {
 }
 
 std::string point_text(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g) mm", p.x, p.y);
-  return buf;
+  return "(" + format_short(p.x) + ", " + format_short(p.y) + ") mm";
 }
 
 double rounded(double v) {

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "burin/base/number_chars.hpp"
 #include "frames.hpp"
 
 namespace burin::fw {
@@ -82,27 +83,28 @@ void GcodeOut::send_line() {
 }
 
 namespace {
-// Appends a number with `decimals` fixed decimals, trailing zeros dropped (like the host's
-// format_number; "-0" is written 0). Soft-float only for the scaling: no printf, no heap.
+// Appends a number with `decimals` fixed decimals, ended by the host writers' rule
+// (burin/base/number_chars.hpp). The digits come from a scaled integer, not std::to_chars: the
+// newlib build of to_chars for double adds 140 KB of code and reaches malloc, which traps here.
 bool put_number(FixedVector<char>& out, double v, std::uint32_t decimals) {
   std::uint64_t scale = 1;
   for (std::uint32_t i = 0; i < decimals; ++i) scale *= 10;
   const bool negative = v < 0;
   const double a = (negative ? -v : v) * double(scale) + 0.5;
-  if (!(a < 9.0e18)) return false;
+  if (!(a < 9.0e18) || decimals > 17) return false;
   std::uint64_t m = static_cast<std::uint64_t>(a);
-  std::uint32_t places = decimals;
-  while (places > 0 && m % 10 == 0) m /= 10, --places;
-  char digits[24];
+  char digits[48];  // reversed: decimals, point, integer digits, sign
   int k = 0;
-  for (std::uint32_t i = 0; i < places; ++i) digits[k++] = char('0' + m % 10), m /= 10;
-  if (places > 0) digits[k++] = '.';
+  for (std::uint32_t i = 0; i < decimals; ++i) digits[k++] = char('0' + m % 10), m /= 10;
+  if (decimals > 0) digits[k++] = '.';
   do digits[k++] = char('0' + m % 10), m /= 10;
   while (m > 0);
-  bool zero = true;
-  for (int i = 0; i < k; ++i) zero = zero && (digits[i] == '0' || digits[i] == '.');
-  bool ok = !(negative && !zero) || out.push_back('-') == FixedStatus::ok;
-  while (k > 0) ok = ok && out.push_back(digits[--k]) == FixedStatus::ok;
+  if (negative) digits[k++] = '-';
+  char text[48];
+  for (int i = 0; i < k; ++i) text[i] = digits[k - 1 - i];
+  const char* end = trim_fixed(text, text + k);
+  bool ok = true;
+  for (const char* c = text; c != end; ++c) ok = ok && out.push_back(*c) == FixedStatus::ok;
   return ok;
 }
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 
 #include "burin/base/fixed_vector.hpp"
-#include "burin/base/geometry.hpp"
+#include "burin/base/vec2.hpp"
 #include "burin/core/job.hpp"
-#include "burin/core/mark.hpp"
+#include "burin/core/mark_view.hpp"
 #include "burin/core/wire.hpp"
 #include "burin/gcode/pass_core.hpp"
 

@@ -3,6 +3,7 @@
 // time; the reach is the machine's travel from its home corner.
 #include <cmath>
 
+#include "burin/base/number_format.hpp"
 #include "burin/gcode/ebb_plan.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"
@@ -129,7 +130,7 @@ class EbbWriter final : public DialectWriter {
     if (dx <= kSlack && dy <= kSlack) return WriterStatus::ok;
     if (message)
       *message = "the plot exceeds the travel of " + m.name + " (X 0.." +
-                 format_number(travel.hi.x, 1) + ", Y 0.." + format_number(travel.hi.y, 1) +
+                 format_fixed(travel.hi.x, 1) + ", Y 0.." + format_fixed(travel.hi.y, 1) +
                  " mm from its home corner) by " + along_text(dx, dy, "X", "Y", kSlack);
     return WriterStatus::outside_travel;
   }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "burin/base/number_format.hpp"
 #include "burin/core/wire.hpp"
 #include "burin/machine/grbl_codes.hpp"
 #include "burin/machine/machine_map.hpp"
@@ -55,7 +56,7 @@ class GcodeEmitter {
     motion_ = mode;
     meaning.motion = mode == 0 ? Motion::rapid : Motion::linear;
     if (mode == 1) {
-      const std::string f = format_number(feed, 0);
+      const std::string f = format_fixed(feed, 0);
       if (f != feed_) text += " F" + f, feed_ = f, meaning.feed = device_value(f);
     }
     if (text.front() == ' ') text.erase(0, 1);
@@ -98,7 +99,7 @@ class GcodeEmitter {
   void dwell(double seconds, int mark) {
     if (seconds <= 0) return;
     LineMeaning meaning;
-    const std::string p = format_number(seconds, 3);
+    const std::string p = format_fixed(seconds, 3);
     meaning.synchronises = true;  // G4 waits for the planner to empty before its ok
     meaning.dwell_seconds = device_value(p);
     line("G4 P" + p, mark, std::move(meaning));
@@ -114,7 +115,7 @@ class GcodeEmitter {
   }
   // Appends the word if its written value changed; true if it did.
   bool word(std::string& words, char letter, double value, std::string& last) {
-    const std::string v = format_number(value, m_.decimals);
+    const std::string v = format_fixed(value, m_.decimals);
     if (v == last) return false;
     words += ' ';
     words += letter;

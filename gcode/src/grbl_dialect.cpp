@@ -1,6 +1,7 @@
 // The GRBL dialect's planning part: G-code writer, estimate with Z-axis lifts, machine travel.
 #include <cmath>
 
+#include "burin/base/number_format.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"
 #include "writer_parts.hpp"
@@ -29,8 +30,8 @@ class GrblWriter final : public DialectWriter {
     if (dx <= kSlack && dy <= kSlack) return WriterStatus::ok;
     if (message)
       *message = "the plot exceeds the travel of " + m.name + " (X " +
-                 format_number(travel.lo.x, 1) + ".." + format_number(travel.hi.x, 1) + ", Y " +
-                 format_number(travel.lo.y, 1) + ".." + format_number(travel.hi.y, 1) + " mm) by " +
+                 format_fixed(travel.lo.x, 1) + ".." + format_fixed(travel.hi.x, 1) + ", Y " +
+                 format_fixed(travel.lo.y, 1) + ".." + format_fixed(travel.hi.y, 1) + " mm) by " +
                  along_text(dx, dy, "X", "Y", kSlack);
     return WriterStatus::outside_travel;
   }

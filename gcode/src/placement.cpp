@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "burin/base/error.hpp"
+#include "burin/base/number_format.hpp"
 #include "burin/base/text_table.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
@@ -29,12 +30,6 @@ constexpr TextRow<PlacementStatus> kStatusTable[] = {
 // Beyond these a placed coordinate loses its digits (1e308 + x == 1e308): every mark collapses
 // to a point, is dropped, and the "plot" is empty; with them the fit check sees real ink.
 constexpr double kMaxScale = 1e6, kMaxOffset = 1e6;  // -, mm
-
-std::string shown(double v) {  // short, also for 1e308
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 constexpr double kSlack = 1e-6;  // mm
 
@@ -186,10 +181,10 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, V
   if (o.rotate != -1 && o.rotate != 0 && o.rotate != 90 && o.rotate != 180 && o.rotate != 270)
     refuse("--rotate", PlacementStatus::bad_rotate, ", got " + std::to_string(o.rotate));
   if (!(o.scale > 0) || !(o.scale <= kMaxScale))
-    refuse("--scale", PlacementStatus::bad_scale, ", got " + shown(o.scale));
+    refuse("--scale", PlacementStatus::bad_scale, ", got " + format_short(o.scale));
   if (!(std::abs(o.offset.x) <= kMaxOffset) || !(std::abs(o.offset.y) <= kMaxOffset))
     refuse("--offset", PlacementStatus::bad_offset,
-           ", got " + shown(o.offset.x) + "," + shown(o.offset.y));
+           ", got " + format_short(o.offset.x) + "," + format_short(o.offset.y));
   if (o.fit && o.scale != 1) refuse("--scale", PlacementStatus::fit_with_scale, "");
   if (o.rotate >= 0 && o.orientation != Orientation::automatic)
     refuse("--rotate", PlacementStatus::rotate_with_orientation, "");
@@ -205,8 +200,8 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, V
   base.usable = usable_area(machine, base);
   if (base.usable.x0 >= base.usable.x1 || base.usable.y0 >= base.usable.y1)
     refuse("--margin", PlacementStatus::no_room,
-           " (" + base.paper.name + " " + format_number(base.paper.width, 1) + " x " +
-               format_number(base.paper.height, 1) + " mm)");
+           " (" + base.paper.name + " " + format_fixed(base.paper.width, 1) + " x " +
+               format_fixed(base.paper.height, 1) + " mm)");
   const BBox subject = o.centre == Centring::ink && !is_empty(ink) ? ink : base.canvas;
 
   auto at = [&](int degrees) {
@@ -239,21 +234,21 @@ Placement place_drawing(const MachineProfile& machine, const LayoutOptions& o, V
 }
 
 std::string placement_summary(const Placement& p) {
-  std::string s = "placed on " + p.paper.name + " (" + format_number(p.paper.width, 1) + " x " +
-                  format_number(p.paper.height, 1) + " mm)";
+  std::string s = "placed on " + p.paper.name + " (" + format_fixed(p.paper.width, 1) + " x " +
+                  format_fixed(p.paper.height, 1) + " mm)";
   std::vector<std::string> parts;
   if (p.rotate != 0)
     parts.push_back("turned " + std::to_string(p.rotate) + " degrees counter-clockwise" +
                     (p.turned_to_fit ? " to fit" : ""));
   if (p.centred) parts.push_back(p.options.centre == Centring::ink ? "ink centred" : "centred");
-  if (p.scale != 1) parts.push_back("scale " + format_number(p.scale, 3));
+  if (p.scale != 1) parts.push_back("scale " + format_fixed(p.scale, 3));
   if (p.options.offset != Vec2{})
-    parts.push_back("offset " + format_number(p.options.offset.x, 2) + "," +
-                    format_number(p.options.offset.y, 2) + " mm");
+    parts.push_back("offset " + format_fixed(p.options.offset.x, 2) + "," +
+                    format_fixed(p.options.offset.y, 2) + " mm");
   const Margins& m = p.margins;
   if (m.top != 0 || m.right != 0 || m.bottom != 0 || m.left != 0)
-    parts.push_back("margins " + format_number(m.top, 1) + "," + format_number(m.right, 1) + "," +
-                    format_number(m.bottom, 1) + "," + format_number(m.left, 1) + " mm");
+    parts.push_back("margins " + format_fixed(m.top, 1) + "," + format_fixed(m.right, 1) + "," +
+                    format_fixed(m.bottom, 1) + "," + format_fixed(m.left, 1) + " mm");
   if (parts.empty()) return s + ", as drawn";
   for (std::size_t i = 0; i < parts.size(); ++i) s += (i == 0 ? ": " : ", ") + parts[i];
   return s;
@@ -296,7 +291,7 @@ std::string placement_hint(const Placement& p, const MachineProfile& machine) {
     LayoutOptions f = p.options;
     f.fit = true, f.scale = 1, f.rotate = p.rotate, f.orientation = Orientation::automatic;
     if (std::optional<Placement> q = works(f))
-      ways.push_back("scaled by " + format_number(q->scale, 2) + " (--fit)");
+      ways.push_back("scaled by " + format_fixed(q->scale, 2) + " (--fit)");
   }
   if (ways.empty()) return "";
   return "; it fits " + join_ways(ways);

@@ -1,13 +1,14 @@
 // vpype-compatible SVG: one top-level Inkscape layer per pen, stroke width = nib width, mm.
 #include <ostream>
 
+#include "burin/base/number_format.hpp"
 #include "burin/gcode/writers.hpp"
 
 namespace burin {
 
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out) {
   const PaperProfile paper = effective_placement(plan.placement, machine).paper;
-  const std::string w = format_number(paper.width, 3), h = format_number(paper.height, 3);
+  const std::string w = format_fixed(paper.width, 3), h = format_fixed(paper.height, 3);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" "
          "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\""
@@ -21,15 +22,14 @@ void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostrea
       const PenProfile& profile = machine.pen(pen);
       out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"pen " << pen << "\" id=\"layer"
           << pen << "\" fill=\"none\" stroke=\"" << profile.colour << "\" stroke-width=\""
-          << format_number(profile.nib_width, 3)
+          << format_fixed(profile.nib_width, 3)
           << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
     }
-    out << "<path d=\"M" << format_number(p.points[0].x, 3) << ","
-        << format_number(p.points[0].y, 3);
+    out << "<path d=\"M" << format_fixed(p.points[0].x, 3) << "," << format_fixed(p.points[0].y, 3);
     if (p.points.size() == 1) out << "h0";  // a dot still shows with round caps
     for (std::size_t k = 1; k < p.points.size(); ++k)
-      out << (k == 1 ? " L" : " ") << format_number(p.points[k].x, 3) << ","
-          << format_number(p.points[k].y, 3);
+      out << (k == 1 ? " L" : " ") << format_fixed(p.points[k].x, 3) << ","
+          << format_fixed(p.points[k].y, 3);
     out << "\" data-mark=\"" << p.mark << "\"/>\n";
   }
   if (pen != -1) out << "</g>\n";

@@ -39,7 +39,7 @@ BBox plan_bbox(const Plan& plan) {
 }  // namespace
 
 std::string mm_text(double v) {
-  return format_number(v, 2) + " mm";
+  return format_fixed(v, 2) + " mm";
 }
 
 double excess(double lo, double hi, double min, double max) {
@@ -54,10 +54,6 @@ std::string along_text(double ex, double ey, const char* x, const char* y, doubl
 
 const char* writer_status_description(WriterStatus status) {
   return text_of(kStatusTable, status, "unknown writer status");
-}
-
-std::string format_number(double value, int decimals) {
-  return format_fixed(value, decimals);
 }
 
 WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
@@ -80,16 +76,16 @@ WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
   double ex = excess(b.x0, b.x1, 0, paper.width), ey = excess(b.y0, b.y1, 0, paper.height);
   if (ex > kSlack || ey > kSlack)
     return refuse(WriterStatus::outside_paper, "the plot exceeds paper " + paper.name + " (" +
-                                                   format_number(paper.width, 1) + " x " +
-                                                   format_number(paper.height, 1) + " mm) by " +
+                                                   format_fixed(paper.width, 1) + " x " +
+                                                   format_fixed(paper.height, 1) + " mm) by " +
                                                    along(ex, ey, "x", "y") + spans);
   ex = excess(b.x0, b.x1, margin.left, paper.width - margin.right);
   ey = excess(b.y0, b.y1, margin.top, paper.height - margin.bottom);
   if (ex > kSlack || ey > kSlack)
     return refuse(WriterStatus::outside_margins,
                   "the plot enters the margins of " + paper.name + " (top, right, bottom, left " +
-                      format_number(margin.top, 1) + ", " + format_number(margin.right, 1) + ", " +
-                      format_number(margin.bottom, 1) + ", " + format_number(margin.left, 1) +
+                      format_fixed(margin.top, 1) + ", " + format_fixed(margin.right, 1) + ", " +
+                      format_fixed(margin.bottom, 1) + ", " + format_fixed(margin.left, 1) +
                       " mm) by " + along(ex, ey, "x", "y") + spans);
   // The mapping is axis-aligned, so the bbox corners bound every mapped point.
   const Vec2 m0 = to_machine({b.x0, b.y0}, machine, paper),

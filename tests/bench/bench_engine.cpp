@@ -12,6 +12,7 @@
 #include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/core/shape_view_host.hpp"
 #include "core/shape_builder.hpp"
 
 namespace {

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "burin/core/engine.hpp"
+#include "burin/core/mark.hpp"
 #include "burin/core/scene.hpp"
+#include "burin/core/shape_view_host.hpp"
 
 namespace burin::test {
 

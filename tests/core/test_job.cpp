@@ -15,6 +15,7 @@
 #include "burin/core/job.hpp"
 #include "burin/core/job_writer.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/core/shape_view_host.hpp"
 #include "shape_builder.hpp"
 
 namespace burin {

@@ -1,7 +1,7 @@
 // Blend strokes (paper 5.1) and multi-dir (5.2): effects stop at barriers.
 #include <gtest/gtest.h>
 
-#include "burin/core/dead_grid.hpp"
+#include "burin/core/fields.hpp"
 #include "test_ops_support.hpp"
 
 namespace burin {

@@ -73,3 +73,19 @@ burin_fw_test(gcode-default-z-axis gcode ${PROJECT_SOURCE_DIR}/configs/scenes/de
 # Pass buffers smaller than the longest mark: the co-processor's status, not a crash.
 burin_fw_test(gcode-buffer-too-small gcode-small ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
   generic-grbl-servo)
+
+# The firmware's units reach no host-only header (docs/firmware.md, "Freestanding"), by the
+# cross compiler's own header list; and the check itself reports a unit that does.
+if(BURIN_ARM_GXX)
+  add_test(NAME firmware.freestanding-includes
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-freestanding.sh)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/host_only_unit.cpp
+    "#include \"burin/core/engine.hpp\"\n#include \"burin/core/hatch.hpp\"\n")
+  add_test(NAME firmware.freestanding-check-catches COMMAND sh -c
+    "bash scripts/check-freestanding.sh \"$0\" 2>&1; test $? = 1"
+    ${CMAKE_CURRENT_BINARY_DIR}/host_only_unit.cpp)
+  set_tests_properties(firmware.freestanding-check-catches PROPERTIES
+    PASS_REGULAR_EXPRESSION "host_only_unit.cpp reaches a host-only header:.*burin/core/hatch.hpp")
+  set_tests_properties(firmware.freestanding-includes firmware.freestanding-check-catches
+    PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

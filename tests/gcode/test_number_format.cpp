@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
+#include "burin/base/number_chars.hpp"
 #include "burin/base/number_format.hpp"
 
 namespace burin {
@@ -59,6 +62,42 @@ TEST(NumberFormat, AppendsWithoutTouchingWhatIsThere) {
   append_fixed(s, 12.5, 3);
   append_fixed(s, -0.0004, 3);
   EXPECT_EQ(s, "X12.50");
+}
+
+// Messages print numbers as printf's "%.6g" did (the scene reader, placement, SVG import).
+TEST(NumberFormat, ShortFormMatchesPrintfG6) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  for (int i = 0; i < 100000; ++i) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng) / 10.0 * (i % 2 ? 1 : 0.1));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    ASSERT_EQ(format_short(v), buf) << v;
+  }
+  for (double v :
+       {0.0, 12.5, 1e-9, 123456789.0, 1e308, -2.5e-7, std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    EXPECT_EQ(format_short(v), buf) << v;
+  }
+}
+
+// The ending rule on its own, as the firmware applies it to digits it made itself.
+TEST(NumberFormat, TrimFixedEndsDigitsAsTheWriters) {
+  for (const auto& [in, want] : {std::pair<std::string, std::string>{"-0.000", "0"},
+                                 {"12.500", "12.5"},
+                                 {"100", "100"},
+                                 {"-1.0", "-1"},
+                                 {"0.000", "0"},
+                                 {"-0", "0"},
+                                 {"-0.010", "-0.01"},
+                                 {"", ""}}) {
+    std::string text = in;
+    char* end = trim_fixed(text.data(), text.data() + text.size());
+    EXPECT_EQ(std::string(text.data(), end), want) << in;
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "burin/base/error.hpp"
+#include "burin/base/number_format.hpp"
 #include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
@@ -220,12 +221,12 @@ TEST(Svg, OneInkscapeLayerPerPenWithNibWidthStrokes) {
 }
 
 TEST(Numbers, CompactFixedDecimals) {
-  EXPECT_EQ(format_number(10.5, 3), "10.5");
-  EXPECT_EQ(format_number(3.0, 3), "3");
-  EXPECT_EQ(format_number(-0.0001, 3), "0");
-  EXPECT_EQ(format_number(1.23456, 3), "1.235");
-  EXPECT_EQ(format_number(120, 0), "120");
-  EXPECT_EQ(format_number(-2.50, 2), "-2.5");
+  EXPECT_EQ(format_fixed(10.5, 3), "10.5");
+  EXPECT_EQ(format_fixed(3.0, 3), "3");
+  EXPECT_EQ(format_fixed(-0.0001, 3), "0");
+  EXPECT_EQ(format_fixed(1.23456, 3), "1.235");
+  EXPECT_EQ(format_fixed(120, 0), "120");
+  EXPECT_EQ(format_fixed(-2.50, 2), "-2.5");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <cstdint>
 
 #include "arena.hpp"
-#include "burin/base/geometry.hpp"
+#include "burin/base/vec2.hpp"
 #include "segment_grid.hpp"
 
 namespace burin::engine {

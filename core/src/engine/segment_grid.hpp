@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "arena.hpp"
-#include "burin/base/geometry.hpp"
+#include "burin/base/vec2.hpp"
 #include "floor_int.hpp"
 
 namespace burin::engine {

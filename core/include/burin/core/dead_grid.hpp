@@ -1,14 +1,11 @@
 // Thin floating-point DDA rasterization of barrier segments onto a shape's grid (paper 6.4):
 // step one cell width along the segment, then cap off with a step of at most one cell width,
 // visiting the cell of every sample. Shared by the engine (dead/collider grids) and the field
-// operations (blend-stroke Dijkstra, multi-dir). Header-only, allocation-free.
+// operations (blend-stroke Dijkstra, multi-dir). Header-only, allocation-free, freestanding.
 #pragma once
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <vector>
-
-#include "burin/core/scene.hpp"
+#include "burin/base/vec2.hpp"
 
 namespace burin {
 
@@ -37,22 +34,6 @@ void dda_cells(Vec2 a, Vec2 b, const BBox& bbox, int cols, int rows, Visit&& vis
   const double sx = dx / len, sy = dy / len;
   for (int i = 1; i <= full_steps; ++i) emit(ax + sx * i, ay + sy * i);
   emit(bx, by);  // the capping step, at most one cell width
-}
-
-// Dead cells (paper 5, Fig. 16): 1 where a segment of a barrier that splits any of the fields
-// `splits` (BarrierFlag bits) rasterizes, else 0; row-major.
-inline std::vector<std::uint8_t> compute_dead_cells(const HatchingShape& shape,
-                                                    std::uint8_t splits = kSplitsAll) {
-  std::vector<std::uint8_t> dead(std::size_t(shape.cols) * std::size_t(shape.rows), 0);
-  for (std::size_t k = 0; k < shape.barriers.size(); ++k) {
-    const Polyline& barrier = shape.barriers[k];
-    if (k < shape.barrier_roles.size() && (shape.barrier_roles[k].flags & splits) == 0) continue;
-    for (std::size_t i = 1; i < barrier.size(); ++i)
-      dda_cells(barrier[i - 1], barrier[i], shape.bbox, shape.cols, shape.rows, [&](int c, int r) {
-        dead[std::size_t(r) * std::size_t(shape.cols) + std::size_t(c)] = 1;
-      });
-  }
-  return dead;
 }
 
 }  // namespace burin

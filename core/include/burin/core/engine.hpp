@@ -5,9 +5,8 @@
 #include <cstddef>
 
 #include "burin/core/engine_status.hpp"
-#include "burin/core/hatch.hpp"
-#include "burin/core/mark.hpp"
-#include "burin/core/scene.hpp"
+#include "burin/core/mark_view.hpp"
+#include "burin/core/seeding.hpp"
 #include "burin/core/shape_view.hpp"
 
 namespace burin {
@@ -82,12 +81,5 @@ EngineRun run_engine(const ShapeView& shape, const EngineOptions& options, void*
 // The integration step the engine will use (mm): options.step, else shape.step, else the
 // smallest spacing value of the field.
 double engine_step(const ShapeView& shape, const EngineOptions& options);
-
-// Host-side forms over an owned HatchingShape (core/src/engine_host.cpp): they build the view
-// (copying the curves into flat arrays, which allocates) before the engine starts.
-std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options);
-EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, void* arena,
-                     std::size_t arena_bytes, const MarkSink& sink);
-double engine_step(const HatchingShape& shape, const EngineOptions& options);
 
 }  // namespace burin

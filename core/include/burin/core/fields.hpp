@@ -37,6 +37,8 @@ double sample_bilinear(const ScalarGrid& g, const BBox& box, Vec2 p);
 Tensor sample_bilinear(const TensorGrid& g, const BBox& box, Vec2 p);
 std::size_t cell_index(const HatchingShape& shape, Vec2 p);  // clamped into the grid
 BBox bbox_of(const Polyline& points);                        // of all points (x0 <= x1, y0 <= y1)
+// Of every point of every curve; an inverted box ({1e300, 1e300, -1e300, -1e300}) when empty.
+BBox bbox_of(const std::vector<Polyline>& curves);
 
 // Dirichlet data from strokes, densely sampled (every quarter cell): each cell a stroke passes
 // through gets the mean tangent tensor and the mean of a scalar interpolated linearly in arc
@@ -105,6 +107,10 @@ std::vector<HatchingShape> crosshatch_copies(const HatchingShape& shape, double 
 // Toivanen-style two-pass chamfer transform (3x3 mask with exact axis/diagonal cell steps).
 std::vector<double> distance_two_pass(int cols, int rows, double cell_w, double cell_h,
                                       const std::vector<std::uint8_t>& seeds);
+// Dead cells (paper 5, Fig. 16): 1 where a segment of a barrier that splits any of the fields
+// `splits` (BarrierFlag bits) rasterizes, else 0; row-major.
+std::vector<std::uint8_t> compute_dead_cells(const HatchingShape& shape,
+                                             std::uint8_t splits = kSplitsAll);
 // Dijkstra over 4-neighbour steps that never enter dead cells; unreachable cells: +infinity.
 std::vector<double> distance_dijkstra(int cols, int rows, double cell_w, double cell_h,
                                       const std::vector<std::uint8_t>& seeds,

@@ -5,14 +5,9 @@
 #include <vector>
 
 #include "burin/base/geometry.hpp"
+#include "burin/core/tensor.hpp"
 
 namespace burin {
-
-// Structure tensor [xx xy; xy yy] of a direction v = (x, y): xx = x^2, xy = x*y, yy = y^2 (Eq. 1).
-struct Tensor {
-  double xx = 0.5, xy = 0.5, yy = 0.5;  // default: the diagonal direction (1,1)/sqrt2
-  constexpr bool operator==(const Tensor&) const = default;
-};
 
 template <class T>
 struct Grid {

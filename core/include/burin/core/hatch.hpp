@@ -8,10 +8,9 @@
 
 #include "burin/core/mark.hpp"
 #include "burin/core/scene.hpp"
+#include "burin/core/seeding.hpp"
 
 namespace burin {
-
-enum class Seeding { grid, line, neighbour };
 
 struct HatchOptions {
   Seeding seeding = Seeding::neighbour;  // the best-measured one is the default

@@ -36,7 +36,7 @@
 #include <cstdint>
 
 #include "burin/core/engine.hpp"
-#include "burin/core/hatch.hpp"
+#include "burin/core/seeding.hpp"
 #include "burin/core/shape_view.hpp"
 
 namespace burin {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <span>
 
-#include "burin/base/geometry.hpp"
+#include "burin/base/vec2.hpp"
 #include "burin/core/barrier_role.hpp"
-#include "burin/core/grid.hpp"
+#include "burin/core/tensor.hpp"
 
 namespace burin {
 

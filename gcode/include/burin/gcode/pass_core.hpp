@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstddef>
 
-#include "burin/base/geometry.hpp"
 #include "burin/base/pass_width.hpp"
+#include "burin/base/vec2.hpp"
 
 namespace burin::pass_core {
 

@@ -52,7 +52,4 @@ GrblFixedLines grbl_fixed_lines(const Plan& plan, const MachineProfile& machine)
 using machine::byte_count;
 using machine::save_lines;
 
-// Compact fixed-decimal number: at most `decimals` decimals, trailing zeros and "-0" dropped.
-std::string format_number(double value, int decimals);
-
 }  // namespace burin
