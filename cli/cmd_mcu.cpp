@@ -24,6 +24,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 namespace {
 constexpr std::size_t kMaxBinaryBytes = std::size_t(256) << 20;  // a job or reply, bytes
 

@@ -14,6 +14,8 @@
 #include "progress.hpp"
 
 namespace burin::cli {
+
+using namespace burin::gcode;  // the planner and the writers
 namespace {
 
 // A dialect's job file (burin gcode, burin hpgl, one per dialect), the SVG, or the stats.

@@ -23,6 +23,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 namespace {
 
 namespace bp = burin::plotter;

@@ -19,6 +19,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 namespace {
 
 // The dialect whose job files end like `path` (".gcode", ".hpgl", ...), if any.

@@ -28,6 +28,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 namespace {
 
 namespace fs = std::filesystem;

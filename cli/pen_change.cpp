@@ -6,6 +6,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 namespace bp = burin::plotter;
 
 std::vector<std::string> pen_changes(const Plan& plan, const MachineProfile& machine) {

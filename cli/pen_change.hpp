@@ -13,7 +13,7 @@
 namespace burin::cli {
 
 // "pen 2 (Pilot red)" for each change the writer makes, in job order.
-std::vector<std::string> pen_changes(const Plan& plan, const MachineProfile& machine);
+std::vector<std::string> pen_changes(const gcode::Plan& plan, const MachineProfile& machine);
 
 class PenChangeWait {
  public:

@@ -15,6 +15,8 @@
 
 namespace burin::cli {
 
+using namespace burin::gcode;  // the planner and the writers
+
 std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,
                                       HatchStats* total) {
   Progress progress("shapes", scene.shapes.size(), quiet);

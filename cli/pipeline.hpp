@@ -25,7 +25,7 @@ struct LayoutArgs {
 // --paper --orientation --rotate --center --fit --scale --offset --margin on `cmd`.
 void add_layout_options(CLI::App* cmd, LayoutArgs& args);
 // Throws InputError naming the option.
-LayoutOptions layout_of(const LayoutArgs& args);
+gcode::LayoutOptions layout_of(const LayoutArgs& args);
 
 // How a picture given instead of a scene (photo.png / photo.jpg) becomes hatching
 // (docs/tone.md): --tone-drive, --tone-direction, --tone-layers, --tone-cell.
@@ -64,10 +64,11 @@ void use_known_pens(std::vector<Mark>& marks, const MachineProfile& machine);
 // Loads the scene (JSON or SVG), hatches it, places it on the sheet (the one placement every
 // output uses) and plans the marks for `machine`. Progress, the placement and a one-line
 // summary go to stderr unless quiet. Throws InputError / std::runtime_error.
-Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
-                     const PlanOptions& options, const HatchOptions& hatch,
-                     const LayoutOptions& layout, bool quiet,
-                     const PictureArgs& picture = PictureArgs{}, const DrawingArgs& drawing = {});
+gcode::Plan plan_scene_file(const std::string& scene_path, const MachineProfile& machine,
+                            const gcode::PlanOptions& options, const HatchOptions& hatch,
+                            const gcode::LayoutOptions& layout, bool quiet,
+                            const PictureArgs& picture = PictureArgs{},
+                            const DrawingArgs& drawing = {});
 
 // --seeding's value (grid, line, neighbour; CLI11 has already checked it) as the engine's enum.
 Seeding seeding_of(const std::string& name);

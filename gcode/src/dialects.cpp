@@ -5,7 +5,7 @@
 #include "burin/gcode/dialect_writer.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 const DialectWriter& dialect_writer(Dialect dialect) {
   switch (dialect) {
@@ -23,4 +23,4 @@ std::vector<OutputLine> write_job(const Plan& plan, const MachineProfile& m) {
   return dialect_writer(m.dialect).write(plan, m);
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -11,7 +11,7 @@
 #include "writer_fit.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 namespace ge = gcode::ebb;
@@ -145,4 +145,4 @@ const DialectWriter& ebb_writer() {
   return writer;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -7,7 +7,7 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // Where the pen rests before and after the plot, in the plan's sheet mm.
@@ -115,4 +115,4 @@ double trapezoid_seconds(const Plan& plan, const MachineProfile& machine, double
   return t;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -9,7 +9,7 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_fit.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 using machine::LineMeaning;
@@ -219,4 +219,4 @@ std::vector<OutputLine> write_gcode(const Plan& plan, const MachineProfile& mach
   return g.take();
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -6,7 +6,7 @@
 #include "burin/gcode/writers.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 class GrblWriter final : public DialectWriter {
@@ -48,4 +48,4 @@ const DialectWriter& grbl_writer() {
   return writer;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -5,7 +5,7 @@
 #include "burin/gcode/writers.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 class HpglWriter final : public DialectWriter {
@@ -45,4 +45,4 @@ const DialectWriter& hpgl_writer() {
   return writer;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

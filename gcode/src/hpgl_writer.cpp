@@ -5,7 +5,7 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_fit.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 using machine::LineMeaning;
@@ -124,4 +124,4 @@ std::vector<OutputLine> write_hpgl(const Plan& plan, const MachineProfile& machi
   return h.take();
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

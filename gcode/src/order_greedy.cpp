@@ -6,7 +6,7 @@
 
 #include "burin/gcode/order.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // One place the pen may enter an item: `code` 0 = start (drawn forward), 1 = end (reversed),
@@ -143,4 +143,4 @@ double travel_length(const std::vector<OrderItem>& items, Vec2 home,
   return total;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

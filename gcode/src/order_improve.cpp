@@ -10,7 +10,7 @@
 
 #include "burin/gcode/order.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 constexpr double kEps = 1e-9;  // mm, gains below this are noise
@@ -359,4 +359,4 @@ std::vector<OrderStep> improve_order(const std::vector<OrderItem>& items, Vec2 h
   return tour.steps_from_home();
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

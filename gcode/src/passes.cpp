@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 using pass_core::lerp;
@@ -182,4 +182,4 @@ std::vector<char> simplify_keep(const Polyline& pts, const std::vector<double>* 
   return keep;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

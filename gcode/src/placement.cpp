@@ -13,7 +13,7 @@
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 constexpr TextRow<PlacementStatus> kStatusTable[] = {
@@ -320,4 +320,4 @@ std::vector<Mark> placed_marks(const std::vector<Mark>& marks, const Placement& 
   return out;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -13,7 +13,7 @@
 #include "burin/gcode/passes.hpp"
 #include "burin/machine/machine_map.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // The pen-down paths of one mark, drawn one after the other: the passes form one unit with two
@@ -275,4 +275,4 @@ Plan plan_marks(const std::vector<Mark>& scene_marks, const MachineProfile& mach
   return plan;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -4,7 +4,7 @@
 #include "burin/base/number_format.hpp"
 #include "burin/gcode/writers.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out) {
   const PaperProfile paper = effective_placement(plan.placement, machine).paper;
@@ -36,4 +36,4 @@ void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostrea
   out << "</svg>\n";
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

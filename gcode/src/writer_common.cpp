@@ -12,7 +12,7 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_parts.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 constexpr TextRow<WriterStatus> kStatusTable[] = {
@@ -100,4 +100,4 @@ WriterStatus check_plan_fits(const Plan& plan, const MachineProfile& machine,
   return WriterStatus::ok;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

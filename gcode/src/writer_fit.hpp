@@ -6,7 +6,7 @@
 #include "burin/base/error.hpp"
 #include "burin/gcode/writers.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 inline PaperProfile paper_that_fits(const Plan& plan, const MachineProfile& machine,
                                     Dialect dialect) {
@@ -21,4 +21,4 @@ inline PaperProfile paper_that_fits(const Plan& plan, const MachineProfile& mach
   return paper;
 }
 
-}  // namespace burin
+}  // namespace burin::gcode

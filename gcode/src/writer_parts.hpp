@@ -3,7 +3,7 @@
 #pragma once
 #include "burin/gcode/dialect_writer.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 const DialectWriter& grbl_writer();  // grbl_dialect.cpp
 const DialectWriter& hpgl_writer();  // hpgl_dialect.cpp
@@ -20,4 +20,4 @@ std::string mm_text(double v);
 // "1.2 mm along x and 0.5 mm along y" for the excesses above the slack.
 std::string along_text(double ex, double ey, const char* x, const char* y, double slack);
 
-}  // namespace burin
+}  // namespace burin::gcode

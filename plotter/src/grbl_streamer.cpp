@@ -129,8 +129,9 @@ class GrblSession : detail::SessionBase {
                     "no answer to $X (unlock) within " + std::to_string(opt_.dead_link_ms) + " ms");
       if (s != PortStatus::ok) return port_failed(s);
       if (line.starts_with("error:"))
-        return stop(StreamStatus::alarm, "the device refused $X (unlock): " + line + " " +
-                                             grbl::error_description(std::atoi(line.c_str() + 6)));
+        return stop(StreamStatus::alarm,
+                    "the device refused $X (unlock): " + line + " " +
+                        machine::grbl_error_description(std::atoi(line.c_str() + 6)));
       if (line == "ok") break;
     }
     locked_ = false;
@@ -282,7 +283,7 @@ class GrblSession : detail::SessionBase {
       const int code = std::atoi(line.c_str() + 6);
       report_.device_code = code;
       return stop(StreamStatus::alarm, "ALARM:" + std::to_string(code) + " " +
-                                           grbl::alarm_description(code) + where() +
+                                           machine::grbl_alarm_description(code) + where() +
                                            "; check the machine, then resume with --unlock "
                                            "(sends $X)");
     }
@@ -309,7 +310,7 @@ class GrblSession : detail::SessionBase {
     const std::string text = o.text;
     const long index = o.job_index;
     const std::string what =
-        "error:" + std::to_string(code) + " " + grbl::error_description(code) + " at " +
+        "error:" + std::to_string(code) + " " + machine::grbl_error_description(code) + " at " +
         (index >= 0 ? "line " + std::to_string(index + 1) : std::string("a setup line")) + ": " +
         text;
     if (opt_.on_error == ErrorPolicy::skip) {

@@ -9,6 +9,8 @@
 #include "burin/gcode/plan.hpp"
 
 namespace burin {
+
+using namespace burin::gcode;  // the planner and the writers
 namespace {
 
 // The A3 illustration's marks (hatched once, outside the timing) planned as pen paths for

@@ -14,6 +14,8 @@
 #include "burin/gcode/writers.hpp"
 
 namespace burin {
+
+using namespace burin::gcode;  // the planner and the writers
 namespace {
 
 struct Lcg {

@@ -15,6 +15,8 @@
 #include "burin/machine/profile.hpp"
 
 namespace burin {
+
+using namespace burin::gcode;  // the planner and the writers
 namespace {
 
 std::string big_picture() {

@@ -11,6 +11,8 @@
 
 namespace burin::test {
 
+using namespace burin::gcode;  // fixtures of the planner's tests
+
 // Rows of slanted tapered strokes across a box, alternating pens when two_pens.
 inline std::vector<Mark> hatching_marks(int rows, int per_row, double x0, double y0, double w,
                                         double h, bool two_pens, std::uint64_t seed = 3) {

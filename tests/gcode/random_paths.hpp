@@ -9,6 +9,8 @@
 
 namespace burin::test {
 
+using namespace burin::gcode;  // fixtures of the planner's tests
+
 // Small linear congruential generator: same sequence on every platform.
 struct Lcg {
   std::uint64_t state;

@@ -11,7 +11,7 @@
 #include "burin/machine/output_line.hpp"
 #include "plan_fixtures.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 using machine::LineMeaning;
@@ -108,4 +108,4 @@ INSTANTIATE_TEST_SUITE_P(Shipped, LineMeaningOf,
                          });
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

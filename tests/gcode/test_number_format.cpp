@@ -14,7 +14,7 @@
 #include "burin/base/number_chars.hpp"
 #include "burin/base/number_format.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 std::string printf_rule(double v, int decimals) {
@@ -101,4 +101,4 @@ TEST(NumberFormat, TrimFixedEndsDigitsAsTheWriters) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

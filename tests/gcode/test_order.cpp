@@ -6,7 +6,7 @@
 #include "burin/gcode/order.hpp"
 #include "random_paths.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 void expect_permutation(const std::vector<OrderStep>& order, std::size_t n) {
@@ -129,4 +129,4 @@ TEST(Order, LoopsAndSegmentsNeverLongerThanGreedy) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -10,7 +10,7 @@
 #include "burin/gcode/pass_core.hpp"
 #include "burin/gcode/passes.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // A random wiggly mark whose width crosses the passes' drop-out thresholds often.
@@ -145,4 +145,4 @@ TEST(PassCore, ChainingThroughASinkGivesMarkPasses) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -6,7 +6,7 @@
 #include "burin/gcode/passes.hpp"
 #include "random_paths.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // Distance from v to the mark's spine minus half the local width: > 0 means outside.
@@ -151,4 +151,4 @@ TEST(Simplify, KeepsEveryPointWithinTolerance) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -13,7 +13,7 @@
 #include "plan_fixtures.hpp"
 #include "program_reader.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 struct Extent {
@@ -450,4 +450,4 @@ TEST(PaperSizes, HpglSheetsBorrowTheWindowOfTheSlotThatHoldsThem) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -8,7 +8,7 @@
 #include "burin/gcode/plan.hpp"
 #include "plan_fixtures.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // Pen-down segments of a plan (merge connectors excluded), direction-free, rounded to 1 um.
@@ -135,4 +135,4 @@ TEST(Estimate, TrapezoidMatchesHandComputation) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -8,7 +8,7 @@
 #include "burin/base/error.hpp"
 #include "burin/machine/profile.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 const char* kMinimal = "[machine]\nname = \"t\"\n";
@@ -153,4 +153,4 @@ TEST(Profile, UnitsConvertToTheDocumentedBase) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -12,7 +12,7 @@
 #include "burin/gcode/writers.hpp"
 #include "program_reader.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 const std::vector<Mark>& real_marks() {
@@ -101,4 +101,4 @@ TEST(RealScene, GcodeAndHpglParseBack) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

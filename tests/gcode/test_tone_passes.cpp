@@ -11,7 +11,7 @@
 #include "burin/core/tone.hpp"
 #include "burin/gcode/passes.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // Union length of [y - nib/2, y + nib/2] over the passes crossing x = at.
@@ -62,4 +62,4 @@ TEST(TonePasses, ModelDrawnWidthMatchesThePlannedPasses) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

@@ -19,7 +19,7 @@
 #include "program_reader.hpp"
 #include "random_paths.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 // Greedy nearest neighbour with reversal from the machine origin over whole strokes, back to
@@ -198,4 +198,4 @@ TEST(Travel, ABrokenPassIsWalkedBackPieceByPiece) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

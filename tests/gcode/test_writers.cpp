@@ -13,7 +13,7 @@
 #include "plan_fixtures.hpp"
 #include "program_reader.hpp"
 
-namespace burin {
+namespace burin::gcode {
 namespace {
 
 std::vector<std::string> texts(const std::vector<OutputLine>& lines) {
@@ -230,4 +230,4 @@ TEST(Numbers, CompactFixedDecimals) {
 }
 
 }  // namespace
-}  // namespace burin
+}  // namespace burin::gcode

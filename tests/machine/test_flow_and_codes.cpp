@@ -38,8 +38,8 @@ TEST(GrblCodes, EveryGrblNumberHasItsOwnWords) {
   for (int n = 1; n <= 9; ++n)
     EXPECT_STRNE(describe(static_cast<GrblAlarm>(n)), "unknown alarm") << n;
   EXPECT_STREQ(describe(static_cast<GrblAlarm>(10)), "unknown alarm");
-  EXPECT_STREQ(grbl::error_description(22), describe(GrblStatus::undefined_feed_rate));
-  EXPECT_STREQ(grbl::alarm_description(2), describe(GrblAlarm::soft_limit));
+  EXPECT_STREQ(grbl_error_description(22), describe(GrblStatus::undefined_feed_rate));
+  EXPECT_STREQ(grbl_alarm_description(2), describe(GrblAlarm::soft_limit));
 }
 
 TEST(HpglCodes, TheOneTableHoldsHpglAndIoErrors) {

@@ -19,6 +19,7 @@
 namespace {
 
 using namespace burin;
+using namespace burin::gcode;
 namespace ge = burin::gcode::ebb;
 
 std::vector<ge::PlanPath> scene_paths(const std::string& file, const std::string& paper) {

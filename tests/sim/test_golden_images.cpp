@@ -13,6 +13,8 @@
 #include "burin/sim/raster.hpp"
 
 namespace burin::sim {
+
+using namespace burin::gcode;  // the planner and the writers
 namespace {
 
 constexpr double kMinIou = 0.98;

@@ -14,6 +14,8 @@
 
 namespace burin::tone_test {
 
+using namespace burin::gcode;  // fixtures of the planner's tests
+
 inline MachineProfile servo_profile() {
   return load_machine_profile(std::string(BURIN_SOURCE_DIR) +
                               "/configs/machines/generic-grbl-servo.toml");

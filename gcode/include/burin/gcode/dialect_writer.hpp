@@ -10,7 +10,7 @@
 #include "burin/machine/output_line.hpp"
 #include "burin/machine/profile.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 enum class WriterStatus : int;
 
@@ -40,4 +40,4 @@ const DialectWriter& dialect_writer(Dialect dialect);
 // The job in the profile's own dialect: dialect_writer(m.dialect).write(plan, m).
 std::vector<OutputLine> write_job(const Plan& plan, const MachineProfile& m);
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -15,7 +15,7 @@
 
 #include "burin/base/geometry.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 struct OrderItem {
   Vec2 start, end;  // mm; drawn start -> end, or end -> start when reversed
@@ -60,4 +60,4 @@ void rotate_loops(const std::vector<OrderItem>& items, Vec2 home, std::vector<Or
 double travel_length(const std::vector<OrderItem>& items, Vec2 home,
                      const std::vector<OrderStep>& order, bool return_home = true);
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -13,7 +13,7 @@
 #include "burin/base/geometry.hpp"
 #include "burin/core/mark.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 int pass_count(double max_width, double nib_width, int passes_option);
 double pass_offset(int k, int n, double max_width, double nib_width);  // mm, signed
@@ -38,4 +38,4 @@ std::vector<char> simplify_keep(const Polyline& points, const std::vector<double
                                 double tolerance);
 void keep_points(Polyline& points, std::vector<double>* z, const std::vector<char>& keep);
 
-}  // namespace burin
+}  // namespace burin::gcode

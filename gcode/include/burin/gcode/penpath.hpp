@@ -8,7 +8,7 @@
 #include "burin/gcode/placement.hpp"
 #include "burin/machine/output_line.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 struct PenPath {
   int pen = 1;               // pen / layer number
@@ -40,4 +40,4 @@ struct Plan {
 // shared with the streamers and the simulator.
 using machine::OutputLine;
 
-}  // namespace burin
+}  // namespace burin::gcode

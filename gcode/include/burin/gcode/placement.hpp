@@ -13,7 +13,7 @@
 #include "burin/core/mark.hpp"
 #include "burin/machine/profile.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 enum class Orientation {
   automatic,  // as drawn; turned 90 degrees only when it fits the sheet just that way
@@ -87,4 +87,4 @@ BBox ink_box(const std::vector<Mark>& marks);
 // The marks moved onto the sheet: points through apply(), widths times scale.
 std::vector<Mark> placed_marks(const std::vector<Mark>& marks, const Placement& placement);
 
-}  // namespace burin
+}  // namespace burin::gcode

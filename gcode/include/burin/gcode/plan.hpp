@@ -7,7 +7,7 @@
 #include "burin/gcode/penpath.hpp"
 #include "burin/machine/profile.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 struct PlanOptions {
   int passes = 0;                // 0 = auto (ceil(w_max / nib)), else a fixed number N >= 1
@@ -39,4 +39,4 @@ double estimate_seconds(const Plan& plan, const MachineProfile& machine);
 // Recomputes plan.stats (lengths, lifts, estimated time) from plan.paths.
 PlanStats compute_stats(const Plan& plan, const MachineProfile& machine);
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -12,7 +12,7 @@
 #include "burin/gcode/penpath.hpp"
 #include "burin/machine/profile.hpp"
 
-namespace burin {
+namespace burin::gcode {
 
 // Stable numbers; descriptions in writer_status_description().
 enum class WriterStatus : int {
@@ -52,4 +52,4 @@ GrblFixedLines grbl_fixed_lines(const Plan& plan, const MachineProfile& machine)
 using machine::byte_count;
 using machine::save_lines;
 
-}  // namespace burin
+}  // namespace burin::gcode

@@ -65,14 +65,12 @@ enum class GrblAlarm : int {
 const char* describe(GrblStatus status);  // "unknown error" if not in GRBL's table
 const char* describe(GrblAlarm alarm);    // "unknown alarm" if not in GRBL's table
 
-}  // namespace burin::machine
-
 // The streamer's spelling, by number (error:N, ALARM:N as read off the wire).
-namespace burin::grbl {
-inline const char* error_description(int code) {
-  return machine::describe(static_cast<machine::GrblStatus>(code));
+inline const char* grbl_error_description(int code) {
+  return describe(static_cast<GrblStatus>(code));
 }
-inline const char* alarm_description(int code) {
-  return machine::describe(static_cast<machine::GrblAlarm>(code));
+inline const char* grbl_alarm_description(int code) {
+  return describe(static_cast<GrblAlarm>(code));
 }
-}  // namespace burin::grbl
+
+}  // namespace burin::machine
