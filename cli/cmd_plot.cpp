@@ -2,6 +2,7 @@
 // built-in simulator) and burin ports (serial ports with USB ids). docs/streaming.md.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -85,7 +86,7 @@ int exit_code(bp::StreamStatus s) {
 
 // Where a resumed job starts, from the journal; checks it was written for this very job.
 std::size_t resume_point(const PlotArgs& a, const MachineProfile& m,
-                         const std::vector<bp::StreamLine>& lines, const std::string& journal) {
+                         const std::vector<OutputLine>& lines, const std::string& journal) {
   bp::JournalState state;
   std::string message;
   if (!bp::read_journal(journal, &state, &message)) throw std::runtime_error(message);
@@ -125,7 +126,7 @@ void print_dry_run(const PlotArgs& a, const MachineProfile& m, const Plan& plan,
 }
 
 bp::StreamReport stream_job(const PlotArgs& a, const MachineProfile& m, bp::Port& port,
-                            const std::vector<bp::StreamLine>& lines, std::size_t first,
+                            const std::vector<OutputLine>& lines, std::size_t first,
                             const std::string& journal_file, const std::vector<std::string>& pens) {
   bp::JournalWriter journal;
   std::string message;
@@ -143,7 +144,13 @@ bp::StreamReport stream_job(const PlotArgs& a, const MachineProfile& m, bp::Port
     if (acked != shown) progress.update(shown = acked);
   };
   std::size_t changes_done = 0;  // behind a resumed job's start
-  for (std::size_t i = 0; i < first; ++i) changes_done += lines[i].meaning.pause;
+  // Program pauses (GRBL's M0), or where the protocol has none (EBB) the pen's number changing.
+  std::size_t pauses = 0, pen_switches = 0;
+  for (std::size_t i = 0; i < first; ++i) {
+    pauses += lines[i].meaning.pause;
+    pen_switches += i > 0 && lines[i].meaning.pen != lines[i - 1].meaning.pen;
+  }
+  changes_done = std::max(pauses, pen_switches);
   PenChangeWait pen_change(pens, changes_done, a.pause_limit, control.keyboard());
   hooks.on_program_pause = [&] { pen_change.paused(); };
   hooks.poll_control = [&] { return pen_change.filter(control.poll()); };
@@ -207,18 +214,8 @@ void run_plot(const PlotArgs& a) {
   refuse_overwriting_input(journal);  // appended to: never onto the scene or the profile
   const Plan plan = plan_scene_file(a.scene, machine, PlanOptions{}, HatchOptions{}, layout,
                                     a.quiet, a.picture, a.drawing);
-  const std::vector<OutputLine> lines = write_job(plan, machine);
+  std::vector<OutputLine> lines = write_job(plan, machine);
   if (a.dry_run) return print_dry_run(a, machine, plan, lines);
-  if (!a.output.empty()) {
-    ensure_parent(a.output);
-    save_lines(a.output, lines);
-  }
-  const std::size_t first = a.resume ? resume_point(a, machine, lines, journal) : 0;
-  if (first >= lines.size()) {
-    if (!a.quiet)
-      std::fprintf(stderr, "nothing to resume: %s says the job is complete\n", journal.c_str());
-    return;
-  }
 
   // Without --port: the built-in simulator on a pty, driven exactly like a real device.
   std::unique_ptr<sim::Emulator> emulator;
@@ -244,13 +241,35 @@ void run_plot(const PlotArgs& a) {
                    a.sim_speed == 0 ? "instant" : (std::to_string(a.sim_speed) + "x").c_str());
   }
   bp::OpenResult port = open_device(a, machine, a.port.empty() ? emulator->device_path() : a.port);
-  const bp::StreamReport report =
-      stream_job(a, machine, *port.port, lines, first, journal, pen_changes(plan, machine));
-  port.port->close();
-  if (emulator) {
-    emulator->wait_idle(std::chrono::seconds(10));
-    emulator->stop();  // writes the preview PNG (and the move log)
+  auto finish = [&] {
+    port.port->close();
+    if (emulator) {
+      emulator->wait_idle(std::chrono::seconds(10));
+      emulator->stop();  // writes the preview PNG (and the move log)
+    }
+  };
+  // The job as this device takes it (EBB: the firmware's move syntax); the job file, the
+  // journal and --resume all see these lines.
+  MachineProfile target = machine;
+  std::string note;
+  if (bp::dialect_streamer(machine.dialect).for_device(*port.port, target, &note)) {
+    lines = write_job(plan, target);
+    if (!a.quiet && !note.empty()) std::fprintf(stderr, "%s\n", note.c_str());
   }
+  if (!a.output.empty()) {
+    ensure_parent(a.output);
+    save_lines(a.output, lines);
+  }
+  const std::size_t first = a.resume ? resume_point(a, target, lines, journal) : 0;
+  if (first >= lines.size()) {
+    finish();
+    if (!a.quiet)
+      std::fprintf(stderr, "nothing to resume: %s says the job is complete\n", journal.c_str());
+    return;
+  }
+  const bp::StreamReport report =
+      stream_job(a, target, *port.port, lines, first, journal, pen_changes(plan, target));
+  finish();
   if (report.status != bp::StreamStatus::ok) {
     std::fprintf(stderr, "burin: error: %s: %s\n", bp::stream_status_description(report.status),
                  report.message.c_str());

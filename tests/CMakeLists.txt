@@ -59,6 +59,13 @@ endif()
 # Python unittest whose failure fails ctest. Debian's python3 (the one with python3-lxml) runs it.
 find_program(BURIN_INKSCAPE inkscape)
 find_program(BURIN_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# A host written from the EBB reference alone, byte for byte against `burin sim` (docs/ebb.md).
+if(BURIN_SYSTEM_PYTHON)
+  add_test(NAME ebb_third_party_host
+    COMMAND ${BURIN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sim/ebb_third_party_host.py
+            $<TARGET_FILE:burin>)
+  set_tests_properties(ebb_third_party_host PROPERTIES TIMEOUT 60)
+endif()
 if(BURIN_INKSCAPE AND BURIN_SYSTEM_PYTHON)
   execute_process(COMMAND ${BURIN_INKSCAPE} --system-data-directory
     OUTPUT_VARIABLE inkscape_data OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

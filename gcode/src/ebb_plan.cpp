@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "burin/base/error.hpp"
+#include "burin/machine/ebb_moves.hpp"
 
 namespace burin::gcode::ebb {
 namespace {
@@ -100,31 +101,15 @@ class Emitter {
  private:
   void lm_phase(const long long ds[2], double seconds, double v0, double v1, bool pen_down,
                 int path) {
+    const machine::EbbLm lm = machine::ebb_lm(ds, seconds, v0, v1);
     EbbMove m;
     m.pen_down = pen_down;
     m.path = path;
-    const double ticks_d = std::max(1.0, std::round(seconds * kIsrHz));
-    m.ticks = uint32_t(ticks_d);
+    m.ticks = lm.ticks;
     for (int k = 0; k < 2; ++k) {
-      m.steps[k] = int32_t(ds[k]);
-      const long long s = std::llabs(ds[k]);
-      if (s == 0) continue;
-      // Rates (accumulator units per tick) at the phase's ends, in the ratio of the path
-      // speeds, with the average that makes s steps in `ticks` ticks.
-      const double mean = double(s) * kRateOne / ticks_d;
-      const double r0 = 2 * mean * v0 / (v0 + v1), r1 = 2 * mean * v1 / (v0 + v1);
-      long long rate = std::llround(r0);
-      const long long accel = std::llround((r1 - r0) / ticks_d);
-      // The firmware runs Rate - Accel/2 (C division) plus Accel per tick: after T ticks the
-      // accumulator has T*(rate - accel/2) + accel*T*(T+1)/2. Rounding must never leave it
-      // short of s steps at T, or a decelerating motor would stall or reverse.
-      const long long T = m.ticks;
-      const long double reached =
-          (long double)T * (rate - accel / 2) + (long double)accel * T * (T + 1) / 2;
-      const long double need = (long double)s * kRateOne;
-      if (reached < need) rate += (long long)std::ceil((need - reached) / T);
-      m.rate[k] = int32_t(std::clamp<long long>(rate, 0, 0x7FFFFFFF));
-      m.accel[k] = int32_t(accel);
+      m.steps[k] = lm.steps[k];
+      m.rate[k] = lm.rate[k];
+      m.accel[k] = lm.accel[k];
     }
     plan_.seconds += m.ticks / kIsrHz;
     plan_.moves.push_back(m);
@@ -283,14 +268,14 @@ EbbPlan plan_ebb_motion(const std::vector<PlanPath>& paths, const EbbLimits& lim
 }
 
 std::string move_command(const EbbMove& m, MoveSyntax syntax) {
-  char buf[160];
+  if (m.kind == EbbMove::Kind::motion && syntax == MoveSyntax::lm)
+    return machine::ebb_lm_text(
+        {{m.steps[0], m.steps[1]}, {m.rate[0], m.rate[1]}, {m.accel[0], m.accel[1]}, m.ticks});
+  char buf[64];
   if (m.kind == EbbMove::Kind::pen)
     std::snprintf(buf, sizeof buf, "SP,%d,%u", m.pen_down ? 0 : 1, m.duration_ms);
-  else if (syntax == MoveSyntax::sm)
-    std::snprintf(buf, sizeof buf, "SM,%u,%d,%d", m.duration_ms, m.steps[0], m.steps[1]);
   else
-    std::snprintf(buf, sizeof buf, "LM,%d,%d,%d,%d,%d,%d,3", m.rate[0], m.steps[0], m.accel[0],
-                  m.rate[1], m.steps[1], m.accel[1]);
+    std::snprintf(buf, sizeof buf, "SM,%u,%d,%d", m.duration_ms, m.steps[0], m.steps[1]);
   return buf;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "burin/base/error.hpp"
+#include "burin/machine/ebb_moves.hpp"
 #include "burin/machine/output_line.hpp"
 #include "burin/machine/profile.hpp"
 #include "burin/machine/profile_reader.hpp"
@@ -62,6 +63,14 @@ class EbbMachine final : public MachineDialect {
     r.integer("ebb_fifo_depth", m.ebb_fifo_depth, 1, 32);
     r.number("ebb_min_move", Unit::time, m.ebb_min_move, 0, 1);
     r.choice("ebb_moves", m.ebb_moves, {{"lm", EbbMoves::lm}, {"sm", EbbMoves::sm}});
+    r.string("ebb_firmware", m.ebb_firmware);
+    if (!m.ebb_firmware.empty()) {
+      bool ok = false;
+      m.ebb_moves = ebb_moves_of_firmware(m.ebb_firmware, &ok);
+      if (!ok)
+        r.fail("ebb_firmware",
+               "expected a firmware version such as \"2.5.0\", got \"" + m.ebb_firmware + "\"");
+    }
   }
   void read_paper_keys(ProfileReader&, PaperProfile&) const override {}
   void check_profile(const MachineProfile& m) const override {

@@ -19,6 +19,63 @@ std::string with_ebb_checksum(const std::string& command) {
   return command + "," + std::to_string((0x100u - (sum & 0xFFu)) & 0xFFu);
 }
 
+PortStatus ebb_firmware_version(Port& port, int timeout_ms, std::string* version,
+                                std::string* message, bool* legacy) {
+  using detail::Clock;
+  auto failed = [&](PortStatus s) {
+    *message = std::string(port_status_description(s)) + ": " + port.last_error();
+    return s;
+  };
+  port.flush();
+  // A CR ends whatever half command an earlier session left in the board's buffer; what it
+  // answers to that is read and dropped.
+  PortStatus s = port.write("\r", timeout_ms);
+  if (s != PortStatus::ok) return failed(s);
+  std::string in;
+  char buf[256];
+  for (;;) {
+    std::size_t got = 0;
+    s = port.read(buf, sizeof buf, 100, &got);
+    if (s == PortStatus::timeout) break;
+    if (s != PortStatus::ok) return failed(s);
+  }
+  s = port.write("V\r", timeout_ms);
+  if (s != PortStatus::ok) return failed(s);
+  const auto start = Clock::now();
+  for (;;) {
+    const std::size_t nl = in.find('\n');
+    if (nl != std::string::npos) {
+      std::string line = in.substr(0, nl);
+      in.erase(0, nl + 1);
+      while (!line.empty() && (line.back() == '\r' || line.front() == '\r'))
+        line.erase(line.back() == '\r' ? line.size() - 1 : 0, 1);
+      const std::size_t at = line.find("Firmware Version ");
+      if (at != std::string::npos) {
+        *version = line.substr(at + 17);
+        if (legacy) *legacy = line.rfind("V,", 0) != 0;
+        return PortStatus::ok;
+      }
+      if (!line.empty() && line != "OK") {
+        *message = "'" + line + "' is not an EBB version answer";
+        return PortStatus::timeout;
+      }
+      continue;
+    }
+    const int left = timeout_ms - int(detail::ms_since(start));
+    if (left <= 0) {
+      *message =
+          "no answer to V within " + std::to_string(timeout_ms) + " ms: is this an EiBotBoard?";
+      return PortStatus::timeout;
+    }
+    std::size_t got = 0;
+    s = port.read(buf, sizeof buf, std::min(left, 50), &got);
+    if (s == PortStatus::ok)
+      in.append(buf, got);
+    else if (s != PortStatus::timeout)
+      return failed(s);
+  }
+}
+
 namespace {
 
 using detail::Clock;
@@ -36,7 +93,7 @@ bool version_at_least(const int v[3], int major, int minor) {
 
 class EbbSession : detail::SessionBase {
  public:
-  EbbSession(Port& port, const std::vector<StreamLine>& lines, const EbbOptions& o,
+  EbbSession(Port& port, const std::vector<machine::OutputLine>& lines, const EbbOptions& o,
              const StreamHooks& hooks)
       : SessionBase(port, lines, o.first_line, hooks), o_(o) {
     certain_ = report_.lines_certain;
@@ -131,6 +188,11 @@ class EbbSession : detail::SessionBase {
       } else if (line.rfind(s.name + ",", 0) == 0) {
         payload = line.substr(s.name.size() + 1);
         error = !payload.empty() && payload[0] == '!';
+      } else if (line == "OK" || line[0] == '!' ||
+                 line.find("Firmware Version") != std::string::npos) {
+        // Future-syntax errors carry the command's name ("LM,!8 Err: ..."); a bare OK or
+        // "!N Err" is the legacy syntax a rebooted board answers in.
+        return board_reset("it answered " + s.name + " in the legacy syntax it boots with");
       } else {
         return stop(StreamStatus::garbled_reply, "the board answered '" + line + "' to " + s.name +
                                                      " (expected " + s.name +
@@ -201,33 +263,15 @@ class EbbSession : detail::SessionBase {
 
   // ---- session --------------------------------------------------------------------------
   bool connect() {
-    port_.flush();
-    // A CR ends whatever half command an earlier session left in the board's buffer.
-    if (!write("")) return false;
-    std::string line;
-    bool t = false;
-    while (read_line(&line, 100, &t)) {
-    }
-    in_.clear();
-    if (report_.status != StreamStatus::ok) return false;
-    if (!write("V")) return false;
-    for (;;) {
-      if (!read_line(&line, o_.reply_timeout_ms, &t))
-        return t ? stop(StreamStatus::connect_failed, "no answer to V within " +
-                                                          std::to_string(o_.reply_timeout_ms) +
-                                                          " ms: is this an EiBotBoard?")
-                 : false;
-      const size_t at = line.find("Firmware Version ");
-      if (at != std::string::npos) {
-        board_.firmware = line.substr(at + 17);
-        break;
-      }
-      if (!line.empty() && line != "OK")
-        return stop(StreamStatus::connect_failed, "'" + line + "' is not an EBB version answer");
-    }
+    std::string why;
+    const PortStatus vs = ebb_firmware_version(port_, o_.reply_timeout_ms, &board_.firmware, &why);
+    if (vs == PortStatus::timeout) return stop(StreamStatus::connect_failed, why);
+    if (vs != PortStatus::ok) return port_failed(vs);
     int v[3] = {0, 0, 0};
     std::sscanf(board_.firmware.c_str(), "%d.%d.%d", &v[0], &v[1], &v[2]);
     log("EBB firmware " + board_.firmware);
+    std::string line;
+    bool t = false;
     fw3_ = version_at_least(v, 3, 0);
     if (fw3_) {
       // Future syntax: legacy answers CU,10,1 with a bare "\n", future mode with "CU\n".
@@ -290,6 +334,9 @@ class EbbSession : detail::SessionBase {
         if (r == ControlRequest::pause || r == ControlRequest::toggle)
           return pause("paused from the keyboard");
       }
+      // The AxiDraw holds one pen: the line that runs with another pen than the one before
+      // (the writer's meaning) waits for the person at the machine to change it.
+      if (i > 0 && lines_[i].meaning.pen != lines_[i - 1].meaning.pen && !pen_change(i)) return;
       if (!send(lines_[i].text, Sent::Kind::job, i)) return;
     }
     if (!drain(o_.stall_ms)) return;
@@ -413,6 +460,102 @@ class EbbSession : detail::SessionBase {
     stop(StreamStatus::aborted, "aborted; " + stopped_after());
   }
 
+  // A pen change (docs/ebb.md, "Pen changes"): everything sent runs
+  // out, the pen goes up, and the person at the machine is asked, as GRBL's M0 asks; the wait
+  // ends when they continue (or the PRG button is pressed), on abort, and at the caller's
+  // bound (poll_control answers abort after --pause-limit). The board is polled meanwhile, so
+  // a board that goes away ends the wait too.
+  bool pen_change(std::size_t i) {
+    if (!drain(o_.stall_ms) || !wait_idle()) return false;
+    certain_ = report_.lines_acked;
+    if (!command(o_.pen_up) || !wait_idle()) return false;
+    if (hooks_.on_progress) hooks_.on_progress(report_.lines_acked, certain_);
+    if (!hooks_.poll_control) {
+      log("pen change before job line " + std::to_string(i + 1) + ": nobody to ask, going on");
+      return true;
+    }
+    log("pen change before job line " + std::to_string(i + 1) + ": waiting with the pen up");
+    if (hooks_.on_program_pause) hooks_.on_program_pause();
+    auto last_poll = Clock::now();
+    for (;;) {
+      const ControlRequest r = hooks_.poll_control();
+      if (r == ControlRequest::abort) {
+        abort_job();
+        return false;
+      }
+      if (r == ControlRequest::resume || r == ControlRequest::toggle) return true;
+      if (ms_since(last_poll) >= o_.poll_ms) {
+        last_poll = Clock::now();
+        if (!command("QG", nullptr, Sent::Kind::qg)) return false;
+        if (power_) {
+          power_lost();
+          return false;
+        }
+        if (button_) {  // the PRG button continues, as on the AxiDraw's own software
+          button_ = false;
+          return true;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+
+  // The board rebooted (a power glitch, a reset): it answers in the legacy syntax it boots
+  // with, its FIFO and step count (QS 0,0) are gone and its motors are released, so where the
+  // carriage stands is unknown. The servo set-up goes again (the reboot set its positions to
+  // the defaults) with the pen up and the motors left off, so the carriage can be moved home
+  // by hand; --resume then starts from the home corner (docs/ebb.md, "Reset").
+  bool board_reset(const std::string& evidence) {
+    future_ = checksums_ = fw3_ = false;
+    outstanding_.clear();
+    // The answers to what was still in flight (legacy errors for checksummed commands) go.
+    std::string line;
+    bool t = false;
+    while (read_line(&line, 200, &t)) {
+    }
+    if (report_.status != StreamStatus::ok) return false;
+    in_.clear();
+    bool lifted = true;
+    for (std::size_t k = 0; k < lines_.size() && lines_[k].meaning.moves.empty(); ++k)
+      if (name_of(lines_[k].text) != "EM") lifted = lifted && command(lines_[k].text);
+    lifted = lifted && command(o_.pen_up) && command("EM,0,0");
+    if (report_.status != StreamStatus::ok) return false;
+    if (lifted) read_steps();
+    return stop(StreamStatus::device_reset,
+                "the board reset (" + evidence +
+                    "): the moves it held and its step position are lost; " +
+                    std::string(lifted ? "the pen is up and the motors are off"
+                                       : "the pen could not be lifted") +
+                    "; move the carriage to its home corner by hand, then --resume draws from "
+                    "job line " +
+                    std::to_string(std::min(certain_, report_.lines_acked) + 1) + " of " +
+                    std::to_string(lines_.size()));
+  }
+
+  // The link is gone (unplugged, the board's end closed): where it can still be written, the
+  // pen-up goes out once; the message names the last job line the board certainly completed
+  // and its step position then. An unplugged board runs out what it holds; the journal's
+  // certain count is that line, and --resume reads the board's QS to skip what ran after.
+  bool port_failed(PortStatus s) {
+    if (link_lost_) return false;
+    link_lost_ = true;
+    const std::string why = std::string(port_status_description(s)) + ": " + port_.last_error();
+    const std::string up = (checksums_ ? with_ebb_checksum(o_.pen_up) : o_.pen_up) + "\r";
+    const bool lifted = port_.write(up, 200) == PortStatus::ok;
+    const std::size_t done = std::min(certain_, report_.lines_acked);
+    std::string where = "the board had certainly completed job line " + std::to_string(done) +
+                        " of " + std::to_string(lines_.size());
+    if (done > 0 && o_.line_end_steps.size() >= done)
+      where += " (motor steps " + std::to_string(o_.line_end_steps[done - 1][0]) + "," +
+               std::to_string(o_.line_end_steps[done - 1][1]) + ")";
+    return stop(
+        s == PortStatus::disconnected ? StreamStatus::disconnected : StreamStatus::port_error,
+        why + "; " + where + "; " +
+            (lifted ? "the pen-up was sent"
+                    : "the pen could not be lifted: it stays as the board's last move left it") +
+            "; reconnect, then --resume continues from where the board stands");
+  }
+
   bool rejected(const Sent& s, const std::string& reply) {
     if (s.kind == Sent::Kind::job) {
       report_.failed_line = long(s.index);
@@ -427,6 +570,16 @@ class EbbSession : detail::SessionBase {
     return stop(StreamStatus::device_error, what + "; " + stopped_after());
   }
 
+  // After a silence in the future syntax: a board that answers a bare V (no checksum) in the
+  // legacy form has rebooted; a live one answers "V,..." or refuses it ("V,!9 Err: ...").
+  bool rebooted() {
+    std::string version, why;
+    bool legacy = false;
+    const PortStatus s = ebb_firmware_version(port_, o_.reply_timeout_ms, &version, &why, &legacy);
+    in_.clear();
+    return s == PortStatus::ok && legacy;
+  }
+
   bool stalled(const Sent& s) {
     // A lost byte can leave a command without its CR: a CR ends it (the board then answers an
     // error or runs it), and the pen goes up if the board still listens.
@@ -438,6 +591,8 @@ class EbbSession : detail::SessionBase {
     outstanding_.clear();
     write("");
     in_.clear();
+    if (future_ && report_.status == StreamStatus::ok && rebooted())
+      return board_reset("no answer to " + s.name + ", and V is answered in the legacy syntax");
     if (report_.status == StreamStatus::ok && halt(o_.reply_timeout_ms)) certain_from_steps();
     return stop(StreamStatus::stalled,
                 "the board stopped answering: " + what + "; " + stopped_after());
@@ -450,14 +605,14 @@ class EbbSession : detail::SessionBase {
   std::size_t window_ = 3;
   std::size_t certain_ = 0;
   bool fw3_ = false, future_ = false, checksums_ = false;
-  bool button_ = false, power_ = false;
+  bool button_ = false, power_ = false, link_lost_ = false;
   int last_status_ = 0;
 };
 
 }  // namespace
 
-StreamReport stream_ebb(Port& port, const std::vector<StreamLine>& lines, const EbbOptions& options,
-                        const StreamHooks& hooks, EbbBoardState* board) {
+StreamReport stream_ebb(Port& port, const std::vector<machine::OutputLine>& lines,
+                        const EbbOptions& options, const StreamHooks& hooks, EbbBoardState* board) {
   EbbSession session(port, lines, options, hooks);
   return session.run(board);
 }

@@ -11,7 +11,7 @@ namespace {
 class GrblStreamer final : public DialectStreamer {
  public:
   machine::Dialect dialect() const override { return machine::Dialect::grbl; }
-  StreamReport stream(Port& port, const std::vector<StreamLine>& lines,
+  StreamReport stream(Port& port, const std::vector<machine::OutputLine>& lines,
                       const machine::MachineProfile& m, const StreamSettings& s,
                       const StreamHooks& hooks) const override {
     GrblOptions o;
@@ -28,11 +28,13 @@ class GrblStreamer final : public DialectStreamer {
     if (s.first_line > 0) o.preamble = resume_preamble(lines, s.first_line, m);
     return stream_grbl(port, lines, o, hooks);
   }
-  std::size_t resume_line(const std::vector<StreamLine>& lines,
+  bool for_device(Port&, machine::MachineProfile&, std::string*) const override { return false; }
+  std::size_t resume_line(const std::vector<machine::OutputLine>& lines,
                           std::size_t certain) const override {
     return plotter::resume_line(lines, certain);
   }
-  std::vector<std::string> resume_preamble(const std::vector<StreamLine>& lines, std::size_t first,
+  std::vector<std::string> resume_preamble(const std::vector<machine::OutputLine>& lines,
+                                           std::size_t first,
                                            const machine::MachineProfile& m) const override {
     return grbl_resume_preamble(lines, first, m);
   }

@@ -51,7 +51,7 @@ machine::LineMeaning read_bare(const std::string& text) {
 
 class GrblSession : detail::SessionBase {
  public:
-  GrblSession(Port& port, const std::vector<StreamLine>& lines, const GrblOptions& options,
+  GrblSession(Port& port, const std::vector<machine::OutputLine>& lines, const GrblOptions& options,
               const StreamHooks& hooks)
       : SessionBase(port, lines, options.first_line, hooks), opt_(options), reader_(port) {
     rx_ = options.rx_buffer;
@@ -570,7 +570,7 @@ bool parse_grbl_opt(const std::string& line, int* blocks, int* rx) {
   return true;
 }
 
-StreamReport stream_grbl(Port& port, const std::vector<StreamLine>& lines,
+StreamReport stream_grbl(Port& port, const std::vector<machine::OutputLine>& lines,
                          const GrblOptions& options, const StreamHooks& hooks) {
   return GrblSession(port, lines, options, hooks).run();
 }

@@ -50,7 +50,7 @@ std::string unexpected_reply(const std::string& line, const std::string& context
 
 class HpglSession : detail::SessionBase {
  public:
-  HpglSession(Port& port, const std::vector<StreamLine>& lines, const HpglOptions& options,
+  HpglSession(Port& port, const std::vector<machine::OutputLine>& lines, const HpglOptions& options,
               const StreamHooks& hooks)
       : SessionBase(port, lines, options.first_line, hooks), opt_(options), reader_(port) {}
 
@@ -419,7 +419,7 @@ const char* hpgl_io_error_description(int code) {
   return machine::describe(static_cast<machine::HpglError>(code));
 }
 
-StreamReport stream_hpgl(Port& port, const std::vector<StreamLine>& lines,
+StreamReport stream_hpgl(Port& port, const std::vector<machine::OutputLine>& lines,
                          const HpglOptions& options, const StreamHooks& hooks) {
   return HpglSession(port, lines, options, hooks).run();
 }

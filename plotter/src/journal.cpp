@@ -17,13 +17,13 @@ long long now_ms() {
 constexpr long long kAckPeriodMs = 100;
 }  // namespace
 
-std::uint64_t job_hash(const std::vector<StreamLine>& lines) {
+std::uint64_t job_hash(const std::vector<machine::OutputLine>& lines) {
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
   const auto mix = [&h](const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
   };
-  for (const StreamLine& l : lines) {
+  for (const machine::OutputLine& l : lines) {
     mix(l.text.data(), l.text.size());
     mix(&l.mark, sizeof l.mark);
     mix("\n", 1);
@@ -36,8 +36,8 @@ JournalWriter::~JournalWriter() {
 }
 
 bool JournalWriter::open(const std::string& path, const std::string& job_name,
-                         const std::vector<StreamLine>& lines, std::size_t first_line, bool append,
-                         std::string* message) {
+                         const std::vector<machine::OutputLine>& lines, std::size_t first_line,
+                         bool append, std::string* message) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
     *message = path + ": cannot write the job journal: " + std::strerror(errno);
@@ -159,7 +159,7 @@ bool read_journal(const std::string& path, JournalState* state, std::string* mes
   return true;
 }
 
-std::size_t resume_line(const std::vector<StreamLine>& lines, std::size_t certain) {
+std::size_t resume_line(const std::vector<machine::OutputLine>& lines, std::size_t certain) {
   // The first unfinished mark is the mark of the first marked line at or after `certain`
   // (marks are contiguous runs of lines); none left means only the footer is to be sent.
   if (certain >= lines.size()) return lines.size();  // complete: nothing to send

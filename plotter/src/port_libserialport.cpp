@@ -43,13 +43,13 @@ class SerialPort final : public FdPort {
   sp_port* port_;
 };
 
-sp_flowcontrol sp_flow(PortFlow flow) {
+sp_flowcontrol sp_flow(machine::Flow flow) {
   switch (flow) {
-    case PortFlow::xon_xoff:
+    case machine::Flow::xon_xoff:
       return SP_FLOWCONTROL_XONXOFF;
-    case PortFlow::rts_cts:
+    case machine::Flow::rts_cts:
       return SP_FLOWCONTROL_RTSCTS;
-    case PortFlow::none:
+    case machine::Flow::none:
       break;
   }
   return SP_FLOWCONTROL_NONE;

@@ -82,8 +82,9 @@ OpenResult open_termios(const std::string& resolved, const PortSettings& setting
   tio.c_cflag |= CLOCAL | CREAD;
   tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
   tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
-  if (settings.flow == PortFlow::xon_xoff) tio.c_iflag |= IXON;  // device's XOFF stops our output
-  if (settings.flow == PortFlow::rts_cts) tio.c_cflag |= CRTSCTS;
+  if (settings.flow == machine::Flow::xon_xoff)
+    tio.c_iflag |= IXON;  // device's XOFF stops our output
+  if (settings.flow == machine::Flow::rts_cts) tio.c_cflag |= CRTSCTS;
   // Whoever made the pty may have left the control characters zeroed (openpty with a blank
   // termios): XON/XOFF only works if START/STOP are really DC1/DC3.
   tio.c_cc[VSTART] = 0x11;

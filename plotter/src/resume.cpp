@@ -18,8 +18,8 @@ std::string number(double v) {
 
 // The meaning of lines[0..first), each read by the dialect's reader if it carries none.
 template <class Each>
-void fold(const std::vector<StreamLine>& lines, std::size_t first, machine::Dialect dialect,
-          Each each) {
+void fold(const std::vector<machine::OutputLine>& lines, std::size_t first,
+          machine::Dialect dialect, Each each) {
   machine::MachineProfile reader_profile;
   reader_profile.dialect = dialect;
   machine::ReadState state;
@@ -34,13 +34,13 @@ std::string grbl_pen_up_line(const machine::MachineProfile& m) {
   return m.servo_up == 0 ? "M5" : "M3 S" + std::to_string(m.servo_up);
 }
 
-std::vector<std::string> grbl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> grbl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first, const machine::MachineProfile& m) {
   const std::string dwell = m.pen_up_delay > 0 ? "G4 P" + format_fixed(m.pen_up_delay, 3) : "";
   return grbl_resume_preamble(lines, first, grbl_pen_up_line(m), dwell);
 }
 
-std::vector<std::string> grbl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> grbl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first, const std::string& pen_up,
                                               const std::string& pen_up_dwell) {
   Vec2 at;
@@ -62,7 +62,7 @@ std::vector<std::string> grbl_resume_preamble(const std::vector<StreamLine>& lin
   return out;
 }
 
-std::vector<std::string> hpgl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> hpgl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first) {
   int pen = -1;
   double feed = 0;

@@ -12,7 +12,7 @@ namespace burin::plotter::detail {
 
 class SessionBase {
  protected:
-  SessionBase(Port& port, const std::vector<StreamLine>& lines, std::size_t first_line,
+  SessionBase(Port& port, const std::vector<machine::OutputLine>& lines, std::size_t first_line,
               const StreamHooks& hooks)
       : port_(port), lines_(lines), hooks_(hooks) {
     report_.lines_total = lines.size();
@@ -34,7 +34,7 @@ class SessionBase {
   }
 
   Port& port_;
-  const std::vector<StreamLine>& lines_;
+  const std::vector<machine::OutputLine>& lines_;
   const StreamHooks& hooks_;
   StreamReport report_;
 };

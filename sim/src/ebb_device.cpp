@@ -170,6 +170,7 @@ void EbbDevice::reset_board(bool reboot) {
   future_ = false;
   ok_replies_ = true;
   limit_checks_ = true;
+  checksums_ = false;  // CU settings return to their defaults on a reset or boot
   test_mode_ = false;
   power_threshold_ = 0;
   servo_min_ = 12000, servo_max_ = 16000, rate_up_ = rate_down_ = 0;

@@ -82,6 +82,7 @@ class EbbSim final : public DialectSim {
                                       const std::vector<int>&) const override {
     EbbDeviceConfig cfg;
     cfg.steps_per_mm = m.ebb_steps_per_mm;
+    if (!m.ebb_firmware.empty()) cfg.firmware = m.ebb_firmware;  // an older board
     cfg.button_at = faults.button_at;
     cfg.power_loss_at = faults.power_loss_at;
     return std::make_unique<EbbDevice>(m, faults, speed, cfg);

@@ -59,7 +59,7 @@ struct Emulator::Impl {
     if (!device->holding_off()) return false;
     termios t{};
     if (tcgetattr(master, &t) != 0) return false;
-    if (profile.flow_control == FlowControl::rts_cts) return (t.c_cflag & CRTSCTS) != 0;
+    if (profile.flow_control == machine::Flow::rts_cts) return (t.c_cflag & CRTSCTS) != 0;
     return (t.c_iflag & IXON) != 0;
   }
   void tick();

@@ -132,12 +132,12 @@ void HpglDevice::device_control(char op, const std::string& /*params*/, double n
 // wire, or the hardware line (CTS at the host) dropped and raised. Either way the host's
 // driver stops sending; the emulator models that by not reading the pty (emulator.cpp).
 void HpglDevice::flow_control(double now) {
-  if (profile_.flow_control == FlowControl::none) return;
+  if (profile_.flow_control == machine::Flow::none) return;
   const bool stop = !hold_ && rx_free() < xoff_level_;
   const bool go = hold_ && rx_free() >= xon_level_;
   if (!stop && !go) return;
   hold_ = stop;
-  if (profile_.flow_control == FlowControl::rts_cts) {
+  if (profile_.flow_control == machine::Flow::rts_cts) {
     if (stop) ++stats_.cts_dropped;
     return;
   }

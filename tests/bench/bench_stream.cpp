@@ -26,8 +26,8 @@ burin::MachineProfile machine() {
 }
 
 // A dense job: pen down, then `segments` moves of `step` mm along a zigzag at `feed`.
-std::vector<bp::StreamLine> dense_job(int segments, double step, int feed) {
-  std::vector<bp::StreamLine> lines = {
+std::vector<burin::machine::OutputLine> dense_job(int segments, double step, int feed) {
+  std::vector<burin::machine::OutputLine> lines = {
       {"G21", -1}, {"G90", -1}, {"G0 X10 Y10", 0}, {"M3 S1000", 0}, {"G4 P0.15", 0}};
   double x = 10, y = 10, dir = 1;
   for (int i = 0; i < segments; ++i) {
@@ -51,8 +51,8 @@ struct Run {
   burin::sim::EmulatorStats stats;
 };
 
-Run stream(const std::vector<bp::StreamLine>& job, bp::GrblProtocol protocol, int latency_ms,
-           double speed) {
+Run stream(const std::vector<burin::machine::OutputLine>& job, bp::GrblProtocol protocol,
+           int latency_ms, double speed) {
   const burin::MachineProfile m = machine();
   burin::sim::EmulatorOptions o;
   o.baud = 115200;

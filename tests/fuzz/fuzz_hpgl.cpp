@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     m.name = "fuzz-7475a";
     m.dialect = burin::Dialect::hpgl;
     m.rx_buffer = 1024;
-    m.flow_control = burin::FlowControl::xon_xoff;
+    m.flow_control = burin::machine::Flow::xon_xoff;
     return m;
   }();
   burin::sim::HpglInterpreter hpgl(profile);

@@ -16,6 +16,7 @@
 #include "burin/sim/emulator.hpp"
 #include "burin/sim/raster.hpp"
 #include "e2e_support.hpp"
+#include "ebb_support.hpp"
 #include "png_ink.hpp"
 #include "run_burin.hpp"
 
@@ -25,47 +26,9 @@ using namespace burin::test::e2e;
 using burin::test::run_burin;
 using burin::test::RunResult;
 using burin::test::TempDir;
+using namespace burin::test::ebb;
 
 const std::string kAxi = std::string(BURIN_SOURCE_DIR) + "/configs/machines/axidraw-v3.toml";
-
-// Sums of the motor steps of the job file's move commands, read by the reference's field
-// order (LM,Rate1,Steps1,Accel1,Rate2,Steps2,Accel2; SM,ms,Steps1,Steps2): where the board
-// must end.
-std::array<long long, 2> job_end_steps(const std::string& path) {
-  std::ifstream in(path);
-  std::array<long long, 2> s{0, 0};
-  for (std::string line; std::getline(in, line);) {
-    std::vector<long long> f;
-    std::stringstream w(line);
-    std::string name, item;
-    std::getline(w, name, ',');
-    while (std::getline(w, item, ',')) f.push_back(std::atoll(item.c_str()));
-    if (name == "LM" && f.size() >= 6) s[0] += f[1], s[1] += f[4];
-    if (name == "SM" && f.size() >= 3) s[0] += f[1], s[1] += f[2];
-  }
-  return s;
-}
-
-struct Board {
-  std::unique_ptr<burin::sim::Emulator> emu;
-  burin::sim::EbbDevice* device = nullptr;
-};
-
-Board start_board(const burin::MachineProfile& m, const std::string& log,
-                  burin::sim::Faults faults = {}, burin::sim::EbbDeviceConfig cfg = {},
-                  const long long at[2] = nullptr) {
-  cfg.steps_per_mm = m.ebb_steps_per_mm;
-  auto dev = std::make_unique<burin::sim::EbbDevice>(m, faults, 0.0, cfg);
-  if (at) dev->set_steps(int32_t(at[0]), int32_t(at[1]));
-  Board b;
-  b.device = dev.get();
-  burin::sim::EmulatorOptions o;
-  o.speed = 0;
-  o.faults = faults;
-  o.log_path = log;
-  b.emu = burin::sim::Emulator::start(m, o, std::move(dev));
-  return b;
-}
 
 class EbbPlotE2E : public ::testing::Test {
  protected:

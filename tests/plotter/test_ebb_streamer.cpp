@@ -43,8 +43,8 @@ Job make_job(int strokes) {
   return j;
 }
 
-std::vector<bp::StreamLine> stream_lines(const Job& j) {
-  std::vector<bp::StreamLine> out;
+std::vector<burin::machine::OutputLine> stream_lines(const Job& j) {
+  std::vector<burin::machine::OutputLine> out;
   for (const std::string& l : j.job.lines) out.push_back({l, -1});
   return out;
 }

@@ -14,8 +14,8 @@ using burin::test::GrblConfig;
 namespace {
 
 // A job of n lines of varying length: "G1 X<i> Y<...> F3000".
-std::vector<bp::StreamLine> job(int n) {
-  std::vector<bp::StreamLine> lines;
+std::vector<burin::machine::OutputLine> job(int n) {
+  std::vector<burin::machine::OutputLine> lines;
   for (int i = 0; i < n; ++i) {
     std::string text = "G1 X" + std::to_string(i % 97) + "." + std::to_string(i % 7) + " Y" +
                        std::to_string((i * 37) % 1000) + (i % 3 ? "" : " F3000");
@@ -24,13 +24,14 @@ std::vector<bp::StreamLine> job(int n) {
   return lines;
 }
 
-std::vector<std::string> texts(const std::vector<bp::StreamLine>& lines, std::size_t from = 0) {
+std::vector<std::string> texts(const std::vector<burin::machine::OutputLine>& lines,
+                               std::size_t from = 0) {
   std::vector<std::string> t;
   for (std::size_t i = from; i < lines.size(); ++i) t.push_back(lines[i].text);
   return t;
 }
 
-bp::StreamReport stream(FakeGrbl& device, const std::vector<bp::StreamLine>& lines,
+bp::StreamReport stream(FakeGrbl& device, const std::vector<burin::machine::OutputLine>& lines,
                         bp::GrblOptions options = {}, bp::StreamHooks hooks = {}) {
   options.banner_timeout_ms = 2000;
   bp::OpenResult r = bp::open_port({device.path(), 115200});

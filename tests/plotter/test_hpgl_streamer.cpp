@@ -12,8 +12,8 @@ using burin::test::FakeHpgl;
 using burin::test::HpglConfig;
 
 namespace {
-std::vector<bp::StreamLine> hpgl_job(int marks) {
-  std::vector<bp::StreamLine> lines = {{"IN;", -1}, {"SP1;", -1}};
+std::vector<burin::machine::OutputLine> hpgl_job(int marks) {
+  std::vector<burin::machine::OutputLine> lines = {{"IN;", -1}, {"SP1;", -1}};
   for (int m = 0; m < marks; ++m) {
     lines.push_back({"PU" + std::to_string(m * 40) + "," + std::to_string(m * 13) + ";", m});
     lines.push_back({"PD" + std::to_string(m * 40 + 400) + "," + std::to_string(m * 13) + "," +
@@ -34,14 +34,14 @@ std::string without_checkpoints(std::string consumed) {
   return consumed;
 }
 
-std::string joined(const std::vector<bp::StreamLine>& lines) {
+std::string joined(const std::vector<burin::machine::OutputLine>& lines) {
   std::string s;
   for (const auto& l : lines) s += l.text + "\n";
   return s;
 }
 
-bp::StreamReport stream(FakeHpgl& device, const std::vector<bp::StreamLine>& lines,
-                        bp::PortFlow flow, bp::HpglOptions options) {
+bp::StreamReport stream(FakeHpgl& device, const std::vector<burin::machine::OutputLine>& lines,
+                        burin::machine::Flow flow, bp::HpglOptions options) {
   bp::OpenResult r = bp::open_port({device.path(), 9600, flow});
   EXPECT_EQ(r.status, bp::PortStatus::ok) << r.message;
   if (!r.port) return {};
@@ -53,7 +53,7 @@ TEST(HpglStreamer, EscBPollingNeverOverflowsTheBuffer) {
   FakeHpgl device({.buffer = 256, .byte_us = 100});
   const auto lines = hpgl_job(60);
   const bp::StreamReport r =
-      stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+      stream(device, lines, burin::machine::Flow::none, {.flow = bp::HpglFlow::esc_b_polling});
   ASSERT_EQ(r.status, bp::StreamStatus::ok) << r.message;
   EXPECT_EQ(without_checkpoints(device.consumed()), joined(lines));
   EXPECT_EQ(device.overflows(), 0);
@@ -65,8 +65,8 @@ TEST(HpglStreamer, EscBPollingNeverOverflowsTheBuffer) {
 TEST(HpglStreamer, XonXoffThroughThePortStopsTheHost) {
   FakeHpgl device({.buffer = 256, .byte_us = 100, .xon_xoff = true});
   const auto lines = hpgl_job(60);
-  const bp::StreamReport r =
-      stream(device, lines, bp::PortFlow::xon_xoff, {.flow = bp::HpglFlow::port_flow_control});
+  const bp::StreamReport r = stream(device, lines, burin::machine::Flow::xon_xoff,
+                                    {.flow = bp::HpglFlow::port_flow_control});
   ASSERT_EQ(r.status, bp::StreamStatus::ok) << r.message;
   EXPECT_EQ(without_checkpoints(device.consumed()), joined(lines));
   EXPECT_GT(device.xoffs(), 0);  // the device really had to stop us
@@ -80,7 +80,7 @@ TEST(HpglStreamer, WithoutFlowControlTheHostIgnoresXoff) {
   // The control experiment for the test above: the same job on a port without XON/XOFF.
   FakeHpgl device({.buffer = 256, .byte_us = 100, .xon_xoff = true});
   const auto lines = hpgl_job(60);
-  stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::port_flow_control});
+  stream(device, lines, burin::machine::Flow::none, {.flow = bp::HpglFlow::port_flow_control});
   EXPECT_GT(device.bytes_after_xoff(), 200);
 }
 
@@ -88,7 +88,7 @@ TEST(HpglStreamer, EscEErrorStopsTheJob) {
   FakeHpgl device({.buffer = 256, .byte_us = 50, .error_at = 30});
   const auto lines = hpgl_job(60);
   const bp::StreamReport r =
-      stream(device, lines, bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+      stream(device, lines, burin::machine::Flow::none, {.flow = bp::HpglFlow::esc_b_polling});
   ASSERT_EQ(r.status, bp::StreamStatus::device_error) << r.message;
   EXPECT_EQ(r.device_code, 15);
   EXPECT_NE(r.message.find("framing error"), std::string::npos) << r.message;
@@ -96,8 +96,8 @@ TEST(HpglStreamer, EscEErrorStopsTheJob) {
 
 TEST(HpglStreamer, EscEAfterSetupCatchesABadSetup) {
   FakeHpgl device({.buffer = 256, .byte_us = 50, .error_at = 1});
-  const bp::StreamReport r =
-      stream(device, hpgl_job(5), bp::PortFlow::none, {.flow = bp::HpglFlow::esc_b_polling});
+  const bp::StreamReport r = stream(device, hpgl_job(5), burin::machine::Flow::none,
+                                    {.flow = bp::HpglFlow::esc_b_polling});
   ASSERT_EQ(r.status, bp::StreamStatus::device_error) << r.message;
   EXPECT_NE(r.message.find("after the setup"), std::string::npos) << r.message;
   EXPECT_EQ(r.lines_acked, 2u);  // nothing beyond the setup was sent
@@ -105,7 +105,7 @@ TEST(HpglStreamer, EscEAfterSetupCatchesABadSetup) {
 
 TEST(HpglStreamer, EscBPollingNeedsAnAnswer) {
   FakeHpgl device({.answer_esc_b = false});
-  const bp::StreamReport r = stream(device, hpgl_job(5), bp::PortFlow::none,
+  const bp::StreamReport r = stream(device, hpgl_job(5), burin::machine::Flow::none,
                                     {.flow = bp::HpglFlow::esc_b_polling, .reply_timeout_ms = 300});
   EXPECT_EQ(r.status, bp::StreamStatus::connect_failed) << r.message;
   EXPECT_NE(r.message.find("ESC.B"), std::string::npos) << r.message;
@@ -126,11 +126,11 @@ TEST(HpglStreamer, APlotterThatStopsConsumingEndsAsStalledWithinTheBound) {
     FakeHpgl device(
         {.buffer = 256, .byte_us = 100, .xon_xoff = xon_xoff, .stop_consuming_after = 700});
     const auto t0 = std::chrono::steady_clock::now();
-    const bp::StreamReport r =
-        stream(device, lines, xon_xoff ? bp::PortFlow::xon_xoff : bp::PortFlow::none,
-               {.flow = xon_xoff ? bp::HpglFlow::port_flow_control : bp::HpglFlow::esc_b_polling,
-                .xoff_reply_timeout_ms = 1500,
-                .stall_ms = 1000});
+    const bp::StreamReport r = stream(
+        device, lines, xon_xoff ? burin::machine::Flow::xon_xoff : burin::machine::Flow::none,
+        {.flow = xon_xoff ? bp::HpglFlow::port_flow_control : bp::HpglFlow::esc_b_polling,
+         .xoff_reply_timeout_ms = 1500,
+         .stall_ms = 1000});
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(r.status, bp::StreamStatus::stalled) << r.message;
     // The stall bound (1 s; 1.5 s for a write held by XOFF), then ESC.K and PU; are sent, each

@@ -41,8 +41,8 @@ class JobCompletion : public ::testing::TestWithParam<Case> {};
 burin::MachineProfile device_for(const Case& c) {
   burin::MachineProfile m = burin::load_machine_profile(c.machine);
   const std::string f = c.flow;
-  if (f == "xon-xoff") m.flow_control = burin::FlowControl::xon_xoff;
-  if (f == "esc-b" || f == "none") m.flow_control = burin::FlowControl::none;
+  if (f == "xon-xoff") m.flow_control = burin::machine::Flow::xon_xoff;
+  if (f == "esc-b" || f == "none") m.flow_control = burin::machine::Flow::none;
   return m;
 }
 

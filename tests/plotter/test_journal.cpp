@@ -17,7 +17,7 @@ std::string temp_path(const std::string& name) {
 }
 
 // setup(-1) x2, then marks 0..2 of 3 lines each with a lift (-1) between, then a footer.
-std::vector<bp::StreamLine> job() {
+std::vector<burin::machine::OutputLine> job() {
   return {{"G21", -1},  {"G90", -1},  {"G0 X1", 0}, {"M3 S1", 0},    {"G1 X2", 0},  {"M5", -1},
           {"G0 X3", 1}, {"M3 S1", 1}, {"G1 X4", 1}, {"M5", -1},      {"T2 M0", -1}, {"G0 X5", 2},
           {"M3 S1", 2}, {"G1 X6", 2}, {"M5", -1},   {"G0 X0 Y0", -1}};

@@ -30,7 +30,7 @@ MachineProfile hpgl_machine() {
   m.name = "pty-7475a";
   m.dialect = Dialect::hpgl;
   m.rx_buffer = 1024;
-  m.flow_control = FlowControl::xon_xoff;
+  m.flow_control = burin::machine::Flow::xon_xoff;
   m.pen_up_delay = m.pen_down_delay = 0.01;
   m.acceleration = 4000;  // mm/s^2, as in configs/machines/hp7475a.toml
   PaperProfile a4;
@@ -264,7 +264,7 @@ TEST(EmulatorPty, IgnoringXoffOverflowsTheBuffer) {
 // flow-control byte is on the wire. A host without CRTSCTS overflows the same plotter.
 TEST(EmulatorPty, RtsCtsStopsTheSenderAndIgnoringItOverflows) {
   MachineProfile m = hpgl_machine();
-  m.flow_control = FlowControl::rts_cts;
+  m.flow_control = burin::machine::Flow::rts_cts;
   EmulatorOptions o;
   o.speed = 200;
   const std::string job = hpgl_job(600);

@@ -13,7 +13,7 @@ MachineProfile hpgl_machine() {
   m.name = "test-7475a";
   m.dialect = Dialect::hpgl;
   m.rx_buffer = 1024;
-  m.flow_control = FlowControl::xon_xoff;
+  m.flow_control = burin::machine::Flow::xon_xoff;
   m.pen_up_delay = m.pen_down_delay = 0.05;
   return m;
 }

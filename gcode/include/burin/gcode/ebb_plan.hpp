@@ -14,12 +14,13 @@
 
 #include "burin/base/geometry.hpp"
 #include "burin/gcode/penpath.hpp"
+#include "burin/machine/ebb_moves.hpp"
 
 namespace burin::gcode::ebb {
 
-inline constexpr double kIsrHz = 25000;           // the board's step interrupt, ticks per second
-inline constexpr double kRateOne = 2147483648.0;  // 2^31: accumulator units of one step
-inline constexpr double kMaxStepHz = 24000;       // planned motor step rate ceiling (ISR is 25 kHz)
+inline constexpr double kIsrHz = machine::kEbbIsrHz;      // the board's step interrupt, ticks/s
+inline constexpr double kRateOne = machine::kEbbRateOne;  // 2^31: accumulator units of one step
+inline constexpr double kMaxStepHz = 24000;  // planned motor step rate ceiling (ISR is 25 kHz)
 
 // Motion limits for one pen state.
 struct SpeedLimits {

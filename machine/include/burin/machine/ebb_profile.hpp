@@ -3,6 +3,7 @@
 // `acceleration`; the speeds are the common draw_feed / travel_feed), the motion FIFO and the
 // move syntax. Read by the EBB dialect (machine/src/ebb_machine.cpp).
 #pragma once
+#include <string>
 
 namespace burin::machine {
 
@@ -19,6 +20,10 @@ struct EbbProfilePart {
   int ebb_fifo_depth = 16;                // CU,4 request on firmware >= 3.0
   double ebb_min_move = 0.004;            // s: shorter phases merge (sustained LM rate)
   EbbMoves ebb_moves = EbbMoves::lm;
+  // The board's firmware version ("2.5.0") a job file is written for; when set it decides
+  // ebb_moves (SM before 2.7.0). A streamed job asks the board (V) instead, and the built-in
+  // emulator reports this version.
+  std::string ebb_firmware;
 };
 
 }  // namespace burin::machine

@@ -117,5 +117,4 @@ using machine::PenLift;
 using machine::PenProfile;
 using machine::standard_paper;
 using machine::UsbId;
-using FlowControl = machine::Flow;
 }  // namespace burin

@@ -33,17 +33,21 @@ class DialectStreamer {
   virtual machine::Dialect dialect() const = 0;
   // Streams lines[settings.first_line..] to the device on `port`, after the resume preamble
   // when first_line > 0. Never throws; the report says how it ended.
-  virtual StreamReport stream(Port& port, const std::vector<StreamLine>& lines,
+  virtual StreamReport stream(Port& port, const std::vector<machine::OutputLine>& lines,
                               const machine::MachineProfile& m, const StreamSettings& settings,
                               const StreamHooks& hooks) const = 0;
+  // What the device says of itself where the protocol tells (EBB: V, its firmware's move
+  // syntax) adjusts the profile the job is written for: true if `m` changed, so the job must
+  // be written again for this device (*note says why). GRBL and HP-GL: nothing to ask.
+  virtual bool for_device(Port& port, machine::MachineProfile& m, std::string* note) const = 0;
   // The line a resumed job restarts at, given the lines certainly executed (`certain`):
   // GRBL and HP-GL start again at the first unfinished mark (journal.hpp resume_line); EBB
   // at `certain` itself (its resume draws the rest of a move the board stopped inside).
-  virtual std::size_t resume_line(const std::vector<StreamLine>& lines,
+  virtual std::size_t resume_line(const std::vector<machine::OutputLine>& lines,
                                   std::size_t certain) const = 0;
   // What the device needs before the job can continue at line `first`: the state the job had
   // reached (from the lines' meaning), with the pen up.
-  virtual std::vector<std::string> resume_preamble(const std::vector<StreamLine>& lines,
+  virtual std::vector<std::string> resume_preamble(const std::vector<machine::OutputLine>& lines,
                                                    std::size_t first,
                                                    const machine::MachineProfile& m) const = 0;
 };

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "burin/machine/profile.hpp"
 #include "burin/plotter/port.hpp"
 #include "burin/plotter/stream.hpp"
 
@@ -44,8 +45,28 @@ struct EbbBoardState {
   long long steps[2] = {0, 0};  // QS at the end of the session
 };
 
-StreamReport stream_ebb(Port& port, const std::vector<StreamLine>& lines, const EbbOptions& options,
-                        const StreamHooks& hooks, EbbBoardState* board = nullptr);
+StreamReport stream_ebb(Port& port, const std::vector<machine::OutputLine>& lines,
+                        const EbbOptions& options, const StreamHooks& hooks,
+                        EbbBoardState* board = nullptr);
+
+// Asks the board its firmware version (V, bounded by timeout_ms) after ending any half command
+// an earlier session left: "3.0.2". Not ok: *message says why; PortStatus::timeout also when
+// the board answers something that is not a version (not an EBB). *legacy (if given): it
+// answered in the legacy syntax (not "V,...").
+PortStatus ebb_firmware_version(Port& port, int timeout_ms, std::string* version,
+                                std::string* message, bool* legacy = nullptr);
+
+// What a resumed session sends before job line `first` when the board stands at `board` (its
+// QS), and the line it then continues with: the pen up, then either the rest of line `first`
+// from inside it (the board stopped on it; pen down first if it draws), or a pen-up move to
+// where that line starts (and the pen down if it draws). Moves as the planner's: LM
+// trapezoids at the profile's limits, or one slow SM move where the profile has no LM.
+struct EbbResumeLines {
+  std::vector<std::string> lines;
+  std::size_t first = 0;
+};
+EbbResumeLines ebb_resume_lines(const std::vector<machine::OutputLine>& job, std::size_t first,
+                                const long long board[2], const machine::MachineProfile& m);
 
 // "CMD,...,<checksum>": the firmware's 8-bit two's-complement sum of the bytes before it.
 std::string with_ebb_checksum(const std::string& command);

@@ -42,7 +42,7 @@ struct GrblOptions {
 };
 
 // Streams lines[first_line..] to a GRBL device. Never throws; the report says how it ended.
-StreamReport stream_grbl(Port& port, const std::vector<StreamLine>& lines,
+StreamReport stream_grbl(Port& port, const std::vector<machine::OutputLine>& lines,
                          const GrblOptions& options, const StreamHooks& hooks);
 
 // For a bare line (the protocol reader, machine::MachineDialect::read_line): true for lines

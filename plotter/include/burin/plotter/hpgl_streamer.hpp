@@ -32,7 +32,7 @@ struct HpglOptions {
   std::vector<std::string> preamble{};  // resume: setup lines (IN, IP/SC, SP, PU) sent first
 };
 
-StreamReport stream_hpgl(Port& port, const std::vector<StreamLine>& lines,
+StreamReport stream_hpgl(Port& port, const std::vector<machine::OutputLine>& lines,
                          const HpglOptions& options, const StreamHooks& hooks);
 
 // The HP 7475A's ESC.E numbers (0 = none), "unknown I/O error" otherwise (the one HP-GL

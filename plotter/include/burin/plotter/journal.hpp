@@ -20,7 +20,7 @@
 
 namespace burin::plotter {
 
-std::uint64_t job_hash(const std::vector<StreamLine>& lines);
+std::uint64_t job_hash(const std::vector<machine::OutputLine>& lines);
 
 class JournalWriter {
  public:
@@ -32,7 +32,7 @@ class JournalWriter {
   // A fresh journal (header, mark table, "start first_line"); or, with append, one more
   // session on an existing journal ("start first_line" only). false + *message on failure.
   bool open(const std::string& path, const std::string& job_name,
-            const std::vector<StreamLine>& lines, std::size_t first_line, bool append,
+            const std::vector<machine::OutputLine>& lines, std::size_t first_line, bool append,
             std::string* message);
   // Appends "ack" when the certain count grew, or at most every 100 ms for acks alone.
   void record(std::size_t acked, std::size_t certain);
@@ -62,6 +62,6 @@ bool read_journal(const std::string& path, JournalState* state, std::string* mes
 // The first line to send on resume: one past the last line of the last mark that ended before
 // `certain` (so the travel into the next mark, pen changes and lifts are sent again, and no
 // finished mark is drawn twice). 0 if no mark finished.
-std::size_t resume_line(const std::vector<StreamLine>& lines, std::size_t certain);
+std::size_t resume_line(const std::vector<machine::OutputLine>& lines, std::size_t certain);
 
 }  // namespace burin::plotter

@@ -33,14 +33,13 @@ enum class PortStatus : int {
 };
 const char* port_status_description(PortStatus status);
 
-using PortFlow = machine::Flow;  // the handshake the port driver applies
 enum class PortBackend { automatic, libserialport, termios };
 const char* port_backend_name(PortBackend backend);
 
 struct PortSettings {
   std::string path;   // as the user gave it; symlinks are resolved by open_port
   int baud = 115200;  // bits per second, 8N1
-  PortFlow flow = PortFlow::none;
+  machine::Flow flow = machine::Flow::none;  // the handshake the port driver applies
   PortBackend backend = PortBackend::automatic;
 };
 

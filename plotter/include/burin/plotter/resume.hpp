@@ -15,17 +15,17 @@ namespace burin::plotter {
 // GRBL: G21 G90, pen up + dwell, a pen-up move to the last position the job commanded before
 // `first`, then its motion mode and feed ("G1 F3000", followed by "G0" if G0 was modal).
 // pen_up: "M5", "M3 S0" or "G0 Z5"; pen_up_dwell: "G4 P0.15" or "" for none.
-std::vector<std::string> grbl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> grbl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first, const std::string& pen_up,
                                               const std::string& pen_up_dwell);
 // The same with the profile's pen lift and dwell (grbl_pen_up_line()).
-std::vector<std::string> grbl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> grbl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first, const machine::MachineProfile& m);
 // The profile's pen lift as one G-code line: "M5", "M3 S<servo_up>" or "G0 Z<z_up>".
 std::string grbl_pen_up_line(const machine::MachineProfile& m);
 
 // HPGL: IN; then the last SP (pen) and VS (velocity) instructions before `first`, then PU;.
-std::vector<std::string> hpgl_resume_preamble(const std::vector<StreamLine>& lines,
+std::vector<std::string> hpgl_resume_preamble(const std::vector<machine::OutputLine>& lines,
                                               std::size_t first);
 
 }  // namespace burin::plotter

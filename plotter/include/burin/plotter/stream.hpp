@@ -12,11 +12,6 @@
 
 namespace burin::plotter {
 
-// A job line: its text, the mark it draws and what it does (machine/output_line.hpp). The
-// streamers use its meaning (whether it synchronises, how long it dwells); a line without one
-// (bare text) is read by the dialect's protocol reader first.
-using StreamLine = machine::OutputLine;
-
 enum class StreamStatus : int {
   ok = 0,
   device_error = 1,    // error:N from GRBL, or an HPGL error from ESC.E
