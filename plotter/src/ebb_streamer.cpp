@@ -193,10 +193,15 @@ class EbbSession : detail::SessionBase {
         // Future-syntax errors carry the command's name ("LM,!8 Err: ..."); a bare OK or
         // "!N Err" is the legacy syntax a rebooted board answers in.
         return board_reset("it answered " + s.name + " in the legacy syntax it boots with");
+      } else if (const std::size_t bang = line.find(",!"); bang != std::string::npos) {
+        // An error under another name: a byte of the command's name was lost ("L,!9 Err").
+        payload = line.substr(bang + 1);
+        error = true;
       } else {
-        return stop(StreamStatus::garbled_reply, "the board answered '" + line + "' to " + s.name +
-                                                     " (expected " + s.name +
-                                                     "...); acknowledgements are uncertain");
+        const std::string what = "the board answered '" + line + "' to " + s.name + " (expected " +
+                                 s.name + "...); acknowledgements are uncertain";
+        if (halt(o_.reply_timeout_ms)) certain_from_steps();
+        return stop(StreamStatus::garbled_reply, what);
       }
     } else {
       error = !line.empty() && line[0] == '!';

@@ -77,7 +77,9 @@ TEST(EbbSimCli, LostByteIsRefusedByTheChecksum) {
 
 TEST(EbbSimCli, ResetMidJobEndsThePlotWithAMessage) {
   const auto r = plot_against({"--reset-at", "400"}, "reset");
-  EXPECT_NE(r.code, 0) << r.err;
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("the board reset"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("home corner by hand"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("journal:"), std::string::npos) << r.err;
 }
 
