@@ -5,7 +5,9 @@
 // move running, one in its parser). On firmware >= 3.0 the session switches to the future
 // reply syntax (CU,10,1), turns on command checksums (CU,54,1), deepens the FIFO (QU,2, CU,4)
 // and arms the power-loss flag (CU,60). QG polls, bounded, watch the PRG button (bit 5: pause
-// with the pen up) and the power (bit 6: stop, pen up). Every wait has a bound.
+// with the pen up) and the power (bit 6: stop, pen up). A board that answers in the legacy
+// syntax mid-session has rebooted (stop, pen up, motors off); a line with another pen than
+// the one before waits for the pen change. Every wait has a bound (docs/ebb.md, "Streamer").
 #pragma once
 #include <array>
 #include <functional>
