@@ -84,6 +84,14 @@ int exit_code(bp::StreamStatus s) {
   }
 }
 
+// The journal was written for these very lines and says the job is complete.
+bool journal_complete(const std::string& journal, const std::vector<OutputLine>& lines) {
+  bp::JournalState state;
+  std::string message;
+  return bp::read_journal(journal, &state, &message) && state.complete() &&
+         state.hash == bp::job_hash(lines) && state.lines == lines.size();
+}
+
 // Where a resumed job starts, from the journal; checks it was written for this very job.
 std::size_t resume_point(const PlotArgs& a, const MachineProfile& m,
                          const std::vector<OutputLine>& lines, const std::string& journal) {
@@ -216,6 +224,17 @@ void run_plot(const PlotArgs& a) {
                                     a.quiet, a.picture, a.drawing);
   std::vector<OutputLine> lines = write_job(plan, machine);
   if (a.dry_run) return print_dry_run(a, machine, plan, lines);
+  auto save_output = [&] {
+    if (a.output.empty()) return;
+    ensure_parent(a.output);
+    save_lines(a.output, lines);
+  };
+  if (a.resume && journal_complete(journal, lines)) {  // no device needed
+    save_output();
+    if (!a.quiet)
+      std::fprintf(stderr, "nothing to resume: %s says the job is complete\n", journal.c_str());
+    return;
+  }
 
   // Without --port: the built-in simulator on a pty, driven exactly like a real device.
   std::unique_ptr<sim::Emulator> emulator;
@@ -256,10 +275,7 @@ void run_plot(const PlotArgs& a) {
     lines = write_job(plan, target);
     if (!a.quiet && !note.empty()) std::fprintf(stderr, "%s\n", note.c_str());
   }
-  if (!a.output.empty()) {
-    ensure_parent(a.output);
-    save_lines(a.output, lines);
-  }
+  save_output();
   const std::size_t first = a.resume ? resume_point(a, target, lines, journal) : 0;
   if (first >= lines.size()) {
     finish();
