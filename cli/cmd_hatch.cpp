@@ -12,6 +12,7 @@
 #include "burin/core/hatch.hpp"
 #include "burin/core/marks_io.hpp"
 #include "burin/core/scene_io.hpp"
+#include "burin/core/svg_auto_layout.hpp"
 #include "burin/machine/profile.hpp"
 #include "commands.hpp"
 #include "pipeline.hpp"
@@ -71,12 +72,14 @@ void run_hatch(const HatchArgs& args) {
   options.seeding = seeding_of(args.seeding);
   options.step = args.step;
 
-  // Marks of a drawing in burin's layer convention carry the way back into it (its layers, its
-  // user units); a drawing read in auto mode has no such layers.
+  // Marks of a drawing carry the way back into it (its user units, and the layer or, in auto
+  // mode, the element each mark came from), so that the extension's Hatch shows them in place.
   std::optional<SvgLayout> layout;
-  if (svg && ends_with(args.scene, ".svg") && !args.drawing.automatic) {
+  if (svg && ends_with(args.scene, ".svg")) {
     const std::string text = read_text_file(args.scene);
-    if (svg_uses_layers(text)) layout = svg_layout(text, args.scene);
+    layout = !args.drawing.automatic && svg_uses_layers(text)
+                 ? svg_layout(text, args.scene)
+                 : svg_auto_layout(text, args.scene, scene);
   }
 
   MarksSvgOptions picture{args.show_mask, layout ? &*layout : nullptr, {}};

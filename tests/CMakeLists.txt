@@ -77,6 +77,12 @@ if(BURIN_INKSCAPE AND BURIN_SYSTEM_PYTHON)
               $<TARGET_FILE:burin> ${drawing})
     set_tests_properties(anydrawing.${stem} PROPERTIES LABELS anydrawing TIMEOUT 300
       ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+    # The extension's Hatch effect on the same drawing against what burin plot draws.
+    add_test(NAME anydrawing.${stem}.hatch-effect
+      COMMAND ${BURIN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/anydrawing/check_hatch_effect.py
+              $<TARGET_FILE:burin> ${drawing})
+    set_tests_properties(anydrawing.${stem}.hatch-effect PROPERTIES LABELS anydrawing
+      TIMEOUT 300 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
   endforeach()
   # The extension in Inkscape's own window: Extensions > burin > Plot driven by key presses.
   find_program(BURIN_XVFB Xvfb)

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "burin/core/svg_import.hpp"
 #include "svg_geometry.hpp"
 
 namespace burin::svg {
@@ -14,5 +15,7 @@ struct Frame {
 Frame document_frame(const pugi::xml_node& svg);
 bool is_hidden(const pugi::xml_node& element);        // display:none (Inkscape's "hide")
 std::string describe(const pugi::xml_node& element);  // element "id", or its position
+// Scene mm back to the root's user units (to_mm inverted); the layout's shape_ids left empty.
+SvgLayout layout_to_user_units(const Affine& to_mm, const std::string& source);
 
 }  // namespace burin::svg

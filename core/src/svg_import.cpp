@@ -474,13 +474,7 @@ Scene parse_svg_scene(const std::string& text, const std::string& source,
 SvgLayout svg_layout(const std::string& text, const std::string& source,
                      const SvgImportOptions& o) {
   const Built b = build(text, source, o);
-  const svg::Affine& m = b.to_mm;
-  const double det = m.a * m.d - m.b * m.c;
-  if (!(std::abs(det) > 0))
-    throw InputError(source, "<svg>", "its transform flattens the drawing to a line or a point");
-  SvgLayout out;
-  out.a = m.d / det, out.b = -m.b / det, out.c = -m.c / det, out.d = m.a / det;
-  out.e = -(out.a * m.e + out.c * m.f), out.f = -(out.b * m.e + out.d * m.f);
+  SvgLayout out = svg::layout_to_user_units(b.to_mm, source);
   out.shape_ids = b.shape_ids;
   return out;
 }

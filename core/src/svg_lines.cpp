@@ -106,7 +106,13 @@ std::vector<Polyline> dash_line(const Polyline& line, const std::vector<double>&
     if (on) cur.push_back(b);
   }
   if (on && cur.size() >= 2) out.push_back(std::move(cur));
-  std::erase_if(out, [](const Polyline& p) { return p.size() < 2; });
+  // A dash of no length (the pattern ending a gap exactly where the line ends, to rounding):
+  // SVG paints nothing there with butt caps, and a pen would put a dot.
+  std::erase_if(out, [](const Polyline& p) {
+    double length = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) length += distance(p[i - 1], p[i]);
+    return p.size() < 2 || !(length > 1e-9);
+  });
   return out;
 }
 

@@ -26,6 +26,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 import numpy as np
+from lxml import etree
 from PIL import Image
 from scipy import ndimage
 from scipy.spatial import cKDTree
@@ -66,26 +67,60 @@ def run(cmd):
 
 
 def objects(svg):
-    """(id, kind) of every drawn element in document order, kind "stroke" for fill:none;
-    what sits in <defs> or a <clipPath> is not drawn by itself."""
+    """(id, kind) of every drawn element in document order: kind "stroke" for fill:none,
+    "fill+stroke" for a fill with a visible stroke (its own or inherited from a group), else
+    "fill"; what sits in <defs> or a <clipPath> is not drawn by itself."""
     out = []
 
-    def walk(el):
+    def props(el, inherited):
+        got = dict(inherited)
+        for key in ("fill", "stroke", "stroke-width"):
+            if el.get(key) is not None:
+                got[key] = el.get(key)
+        for decl in (el.get("style") or "").split(";"):
+            key, _, value = decl.partition(":")
+            if key.strip() in ("fill", "stroke", "stroke-width"):
+                got[key.strip()] = value.strip()
+        return got
+
+    def stroked(p):
+        width = re.match(r"\s*([\d.eE+-]+)", p.get("stroke-width", "1"))
+        return p.get("stroke", "none") != "none" and (width is None or float(width.group(1)) > 0)
+
+    def walk(el, inherited):
         tag = el.tag.replace(SVG, "")
         if tag in ("defs", "clipPath"):
             return
+        p = props(el, inherited)
         if tag in ("rect", "path", "circle", "ellipse", "use") and el.get("id"):
-            style = el.get("style", "") + ";fill:" + el.get("fill", "")
-            out.append((el.get("id"), "stroke" if re.search(r"fill:\s*none", style) else "fill"))
+            kind = "stroke" if p.get("fill") == "none" else "fill+stroke" if stroked(p) else "fill"
+            out.append((el.get("id"), kind))
         for child in el:
-            walk(child)
+            walk(child, p)
 
-    walk(ET.parse(svg).getroot())
+    walk(ET.parse(svg).getroot(), {})
     return out
 
 
-def inkscape_renders(svg, ids, tmp):
-    """The page and each object alone (export-id-only), rendered in one Inkscape run.
+def export_each(svg, ids, tmp, prefix, page=None):
+    """{id: darkness} of each object alone (export-id-only) in one Inkscape run, and the page's
+    darkness first when `page` names its PNG."""
+    actions = ["export-filename:" + page, "export-do"] if page else []
+    files = {}
+    for i, oid in enumerate(ids):
+        files[oid] = os.path.join(tmp, "%s%d.png" % (prefix, i))
+        actions += ["export-id:" + oid, "export-id-only", "export-filename:" + files[oid],
+                    "export-do"]
+    run(["inkscape", "--export-type=png", "--export-dpi=%g" % (PX_PER_MM * 25.4),
+         "--export-background=white", "--export-background-opacity=1", "--export-area-page",
+         "--actions=" + ";".join(actions), svg])
+    return {oid: darkness(f) for oid, f in files.items()}
+
+
+def inkscape_renders(svg, ids, stroke_ids, tmp):
+    """The page and each object alone, rendered in one Inkscape run, and the strokes alone of
+    the filled and stroked objects `stroke_ids` (a second run, on a copy where their fill is
+    none: Inkscape opens one document per run).
     Inkscape 1.2.2 paints objects with visibility:hidden (SVG 1.1 11.5 hides them, and so does
     burin): the reference is rendered from a copy where they are display:none."""
     with open(svg) as f:
@@ -96,16 +131,24 @@ def inkscape_renders(svg, ids, tmp):
     with open(svg, "w") as f:
         f.write(text)
     page = os.path.join(tmp, "page.png")
-    actions = ["export-filename:" + page, "export-do"]
-    files = {}
-    for i, oid in enumerate(ids):
-        files[oid] = os.path.join(tmp, "obj%d.png" % i)
-        actions += ["export-id:" + oid, "export-id-only", "export-filename:" + files[oid],
-                    "export-do"]
-    run(["inkscape", "--export-type=png", "--export-dpi=%g" % (PX_PER_MM * 25.4),
-         "--export-background=white", "--export-background-opacity=1", "--export-area-page",
-         "--actions=" + ";".join(actions), svg])
-    return darkness(page), {oid: darkness(f) for oid, f in files.items()}
+    rendered = export_each(svg, ids, tmp, "obj", page)
+    strokes = {}
+    if stroke_ids:
+        strokes = export_each(unfilled(svg, stroke_ids, tmp), stroke_ids, tmp, "stroke")
+    return darkness(page), rendered, strokes
+
+
+def unfilled(svg, ids, tmp):
+    """A copy of svg where the elements `ids` have fill:none (their strokes alone)."""
+    tree = etree.parse(svg)
+    for oid in ids:
+        el = tree.getroot().find(".//*[@id='%s']" % oid)
+        el.set("fill", "none")
+        style = re.sub(r"(^|;)\s*fill\s*:[^;]*", r"\1", el.get("style") or "")
+        el.set("style", (style + ";fill:none").lstrip(";"))
+    out = os.path.join(tmp, "unfilled-%d.svg" % len(os.listdir(tmp)))
+    tree.write(out)
+    return out
 
 
 def hatch_stats(burin, svg, tmp):
@@ -196,7 +239,8 @@ def check(burin, svg):
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         objs = objects(svg)
-        ref, rendered = inkscape_renders(svg, [oid for oid, _ in objs], tmp)
+        ref, rendered, strokes = inkscape_renders(
+            svg, [oid for oid, _ in objs], [oid for oid, k in objs if k == "fill+stroke"], tmp)
         h, w = ref.shape
         sim, planned, plotted = plot_raster(burin, svg, tmp)
         sim = sim[:h, :w]
@@ -224,7 +268,22 @@ def check(burin, svg):
             failures.append("%s: plot's points are not hatch's (%.2f %% of its vertices, %.2f %% of "
                             "the mark ends)" % (name, 100 * explained, 100 * ends))
         reach = grown(ink, reach_px)
+        # The plotted lines alone: the plot of a copy with every fill left out, so that no
+        # hatching near a stroke (its own fill's included) counts as covering it.
+        filled = [oid for oid, kind in objs if kind != "stroke"]
+        lines_reach = None
+        if any(kind == "fill+stroke" for _, kind in objs):
+            lines_png = os.path.join(tmp, "lines.png")
+            run([burin, "plot", unfilled(os.path.join(tmp, "reference.svg"), filled, tmp),
+                 "--preview", lines_png, "-o", os.path.join(tmp, "lines.gcode"), "-q"])
+            lines_reach = grown(darkness(lines_png)[:h, :w] > 0.25, reach_px)
         blurred = {}
+        # What objects painted later cover: a stroke is measured where it shows on the page.
+        later = np.zeros_like(paint)
+        covered_by_later = {}
+        for oid, _ in reversed(objs):
+            covered_by_later[oid] = later.copy()
+            later |= (rendered[oid] > 0.02) & paint
         for oid, kind in objs:
             obj = rendered[oid]
             # What of the object is visible on the page: painted in its own render and in the
@@ -233,13 +292,21 @@ def check(burin, svg):
             if not region.any():
                 print("  %-18s (draws nothing: hidden, white or covered)" % oid)
                 continue
-            if kind == "stroke":
-                mask = (obj > 0.5) & (ref > 0.5)
+            if kind in ("stroke", "fill+stroke"):
+                # Every pixel of the stroke as Inkscape paints it (alone: its fill left out),
+                # where it shows on the page, within half a nib (+1 px) of plotted ink.
+                line = obj if kind == "stroke" else strokes[oid]
+                mask = (line > 0.5) & (ref > 0.5) & ~covered_by_later[oid]
                 covered = (mask & reach).sum() / max(mask.sum(), 1)
-                print("  %-18s stroke covered %.2f %%" % (oid, 100 * covered))
-                if covered < MIN_STROKE_COVERED:
-                    failures.append("%s %s: stroke %.2f %% covered" % (name, oid, 100 * covered))
-                continue
+                alone = covered if kind == "stroke" else (
+                    (mask & lines_reach).sum() / max(mask.sum(), 1))
+                print("  %-18s stroke covered %.2f %% of %.0f mm^2 (by its lines alone %.2f %%)" %
+                      (oid, 100 * covered, mask.sum() / PX_PER_MM ** 2, 100 * alone))
+                if min(covered, alone) < MIN_STROKE_COVERED:
+                    failures.append("%s %s: stroke %.2f %% covered (%.2f %% by lines alone)" %
+                                    (name, oid, 100 * covered, 100 * alone))
+                if kind == "stroke":
+                    continue
             s = spacing.get(oid, 0)
             sigma = max(1.0, 1.5 * s) * PX_PER_MM
             core = shrunk(region, 2 * sigma)
