@@ -61,6 +61,8 @@ Mark owned_mark(const MarkView& view) {
   m.shape_index = view.shape_index;
   m.pen = view.pen;
   m.points.assign(view.points, view.points + view.count);
+  // A negative width field (a tone layer where it is not needed) means no ink, like 0.
+  for (MarkPoint& p : m.points) p.width = std::max(p.width, 0.0);
   return m;
 }
 

@@ -78,12 +78,16 @@ Hatch hatch_for(double tone, const Settings& in) {
   if (h.layers == 0) return h;
   const double c = 1 - std::pow(1 - std::clamp(tone, 0.0, 1.0), 1.0 / h.layers);
   if (s.drive == Drive::width) {
-    // Fixed spacing; the width carries the tone (below one nib a real pen still draws a nib).
+    // Fixed spacing; the width carries the tone down to one nib. A real pen draws no thinner:
+    // below that the marks stay a nib wide and the spacing carries the tone, as in the spacing
+    // drive (else light tones, and each layer where it comes in, overshoot to nib / spacing).
     h.spacing = s.spacing;
     h.width = std::min(s.max_width, c * s.spacing / kPacking);
-    return h;
+    if (h.width >= s.pen.nib) return h;
   }
-  h.width = s.drive == Drive::both ? s.pen.nib + (s.max_width - s.pen.nib) * c : s.width;
+  h.width = s.drive == Drive::both    ? s.pen.nib + (s.max_width - s.pen.nib) * c
+            : s.drive == Drive::width ? s.pen.nib
+                                      : s.width;
   const double d = uniform_drawn(h.width, s.pen);
   const double min_spacing = s.min_spacing > 0 ? s.min_spacing : d;
   const double spacing = kPacking * d / c;

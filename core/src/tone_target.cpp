@@ -59,7 +59,11 @@ std::vector<HatchingShape> apply_tone(const HatchingShape& input, const ToneTarg
     for (std::size_t i = 0; i < tones.size(); ++i) {
       const tone::Hatch h = tone::hatch_for(tones[i], settings);
       s.spacing.values[i] = h.spacing;
-      s.width.values[i] = k < h.layers ? h.width : 0.0;
+      // Where this layer is not needed its width is minus a nib, not 0: the engine interpolates
+      // the width between cell centres, and from 0 it would rise over a whole cell to the next
+      // cell's width, every bit of it drawn a full nib wide by a real pen (docs/tone.md,
+      // "Where a layer ends"). From minus a nib it crosses 0 at the cell's edge.
+      s.width.values[i] = k < h.layers && h.width > 0 ? h.width : -settings.pen.nib;
       if (k < h.layers)
         wanted[std::size_t(k)][i] =
             tone::layer_coverage(tone::drawn_width(h.width, h.width, settings.pen), h.spacing);

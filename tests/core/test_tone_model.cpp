@@ -64,9 +64,8 @@ TEST(ToneModel, InverseReachesEveryToneItCan) {
       const Hatch h = hatch_for(t, s);
       ASSERT_GT(h.layers, 0) << t;
       ASSERT_GE(h.spacing, 0.05);
-      const bool clamped =
-          h.spacing >= s.max_spacing - 1e-12 ||
-          (drive == Drive::width && (h.width < s.pen.nib || h.width >= s.max_width));
+      const bool clamped = h.spacing >= s.max_spacing - 1e-12 ||
+                           (drive == Drive::width && h.width >= s.max_width - 1e-12);
       if (clamped) continue;
       EXPECT_NEAR(coverage_of(h, s), t, 1e-9) << int(drive) << " t=" << t;
     }

@@ -181,13 +181,17 @@ struct SpineView {
 };
 
 // How far point v lies outside the mark's outline (negative inside): distance to the spine
-// minus half the local width, over spine segments with arc length in [s_lo, s_hi].
+// minus half the local width, over spine segments with arc length in [s_lo, s_hi]. A segment
+// without width at either end has no outline: a move along a stretch where the mark's width is
+// 0 is outside it (else the chain kept the pen down along it and drew a nib where the mark
+// asks for no ink: a tone layer where it ends, docs/tone.md).
 inline double outside_outline(const SpineView& sp, Vec2 v, double s_lo, double s_hi) {
   double best = 1e300;
   // Only the segments in the arc-length window (binary search to its start).
   const double* first = std::upper_bound(sp.s, sp.s + sp.n, s_lo);
   const std::size_t from = first == sp.s ? 0 : std::size_t(first - sp.s) - 1;
   for (std::size_t i = from; i + 1 < sp.n && sp.s[i] <= s_hi; ++i) {
+    if (!(sp.w[i] > 0) && !(sp.w[i + 1] > 0)) continue;
     const Vec2 d = sp.p[i + 1] - sp.p[i];
     const double len2 = dot(d, d);
     const double t = len2 > 0 ? std::clamp(dot(v - sp.p[i], d) / len2, 0.0, 1.0) : 0;
