@@ -40,22 +40,23 @@ std::string tones_json(const GreyImage& g) {
   return s + "]";
 }
 
-TEST(Tone, RampAcrossA4IsMatchedAndMonotone) {
+struct RampFigures {
+  double mae = 1, rho = 0, sigma = 0;
+};
+
+// The ramp hatched with the tone driving `drive`: the MAE over the shape (clear of the blur's
+// reach past its edge) and the rank correlation of the blurred plot's row means with the rows.
+RampFigures ramp_figures(const char* drive) {
   const GreyImage target = ramp(256);
-  const auto plot = plot_tone(
-      rect_scene(R"({"op":"tone","cell":1,"nib":0.3,"tones":)" + tones_json(target) + "}"));
+  const auto plot =
+      plot_tone(rect_scene(R"({"op":"tone","cell":1,"nib":0.3,"drive":")" + std::string(drive) +
+                           R"(","tones":)" + tones_json(target) + "}"));
   const BBox shape{kX0, kY0, kX1, kY1};
   const auto tgt = sim::target_picture(target, shape, plot.picture.width, plot.picture.height, 10);
   // The metric's region keeps clear of the blur's reach past the shape's edge (3 sigma).
   const double m = 3 * plot.sigma;
   const BBox inner{kX0 + m, kY0 + m, kX1 - m, kY1 - m};
   const sim::ToneError e = sim::tone_error(plot.picture, tgt, inner, plot.sigma);
-  RecordProperty("mae", std::to_string(e.mae));
-  std::printf("ramp: sigma %.2f mm, MAE %.4f, mean plot %.3f target %.3f\n", plot.sigma, e.mae,
-              e.mean_plot, e.mean_target);
-  // The target is 0.03; measured 0.0207 (docs/tone.md, "Measurements").
-  EXPECT_LE(e.mae, 0.03);
-  // Monotone along the ramp: the blurred plot's mean per row against the row.
   sim::TonePicture blurred = plot.picture;
   sim::blur(blurred, plot.sigma);
   std::vector<double> rows, tones;
@@ -67,10 +68,36 @@ TEST(Tone, RampAcrossA4IsMatchedAndMonotone) {
     rows.push_back(y);
     tones.push_back(sum / n);
   }
-  const double rho = sim::spearman(rows, tones);
-  std::printf("ramp: Spearman %.4f over %zu rows\n", rho, rows.size());
-  EXPECT_GE(rho, 0.99);  // measured 1.0000
+  const RampFigures f{e.mae, sim::spearman(rows, tones), plot.sigma};
+  std::printf(
+      "ramp, %s drive: sigma %.2f mm, MAE %.4f, mean plot %.3f target %.3f, Spearman %.4f "
+      "over %zu rows\n",
+      drive, f.sigma, f.mae, e.mean_plot, e.mean_target, f.rho, rows.size());
+  return f;
 }
+
+// Each drive of docs/tone.md ("The inverse") on the ramp. Targets: MAE <= 0.03 and the plotted
+// tone monotone along the ramp (rho >= 0.99); figures in docs/tone.md, "Measurements". The width
+// and both drives miss the MAE target (measured 0.0653 and 0.0462, too dark; rho 1.000): their
+// thresholds hold the figures reached, so that a regression shows.
+struct Drive {
+  const char* name;
+  double max_mae, min_rho;
+};
+class ToneRamp : public ::testing::TestWithParam<Drive> {};
+
+TEST_P(ToneRamp, RampAcrossA4IsMatchedAndMonotone) {
+  const RampFigures f = ramp_figures(GetParam().name);
+  RecordProperty("mae", std::to_string(f.mae));
+  RecordProperty("rho", std::to_string(f.rho));
+  EXPECT_LE(f.mae, GetParam().max_mae);
+  EXPECT_GE(f.rho, GetParam().min_rho);
+}
+
+INSTANTIATE_TEST_SUITE_P(Drives, ToneRamp,
+                         ::testing::Values(Drive{"spacing", 0.03, 0.99}, Drive{"width", 0.07, 0.99},
+                                           Drive{"both", 0.05, 0.99}),
+                         [](const auto& p) { return std::string(p.param.name); });
 
 // Constant patches across the tone range, one to four layers: the plotted mean tone against the
 // target (the calibration of the model's packing, docs/tone.md).
@@ -94,8 +121,9 @@ TEST(Tone, ConstantPatchesHaveTheirTone) {
 // Real photographs shipped by Debian (python3-skimage's sample data; scripts/install-deps.sh):
 // camera (CC0, Lav Varshney), astronaut (NASA, public domain), coffee (CC0, Rachel Michetti) and
 // rocket (SpaceX, public domain; a JPEG), each fitted onto A4 by burin's picture path.
-// Thresholds: the target is 0.05 each, met but for the astronaut, whose threshold guards the
-// figure measured (docs/tone.md).
+// Thresholds: the target is 0.05 each, met by all four; each test holds its photograph near the
+// figure measured (camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; docs/tone.md,
+// "Measurements") so that a regression shows.
 struct Photo {
   const char* file;
   double max_mae;
@@ -119,8 +147,8 @@ TEST_P(TonePhoto, PlotMatchesThePicture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Debian, TonePhoto,
-                         ::testing::Values(Photo{"camera.png", 0.05}, Photo{"astronaut.png", 0.12},
-                                           Photo{"coffee.png", 0.05}, Photo{"rocket.jpg", 0.05}),
+                         ::testing::Values(Photo{"camera.png", 0.015}, Photo{"astronaut.png", 0.02},
+                                           Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035}),
                          [](const auto& p) {
                            std::string n = p.param.file;
                            return n.substr(0, n.find('.'));
