@@ -41,7 +41,8 @@ std::string error_of(const std::string& ops) {
 TEST(ToneTarget, WhiteDrawsNothingAndTheModelSetsTheFields) {
   const auto white = replay(R"([{"op": "tone", "value": 0}])");
   ASSERT_EQ(white.size(), 1u);
-  for (double w : white[0].width.values) EXPECT_EQ(w, 0);
+  // No ink: at most 0 (minus a nib, so that the width crosses 0 at a cell's edge; docs/tone.md).
+  for (double w : white[0].width.values) EXPECT_LE(w, 0);
   const auto grey = replay(R"([{"op": "tone", "value": 0.2, "nib": 0.3, "refine": 0}])");
   ASSERT_EQ(grey.size(), 1u);  // 0.2 needs one layer
   tone::Settings s;
@@ -59,7 +60,7 @@ TEST(ToneTarget, DarkTonesAddLayersOnlyWhereNeeded) {
   EXPECT_EQ(shapes[3].name, "s#3");
   for (const HatchingShape& s : shapes)
     for (int r = 0; r < s.rows; ++r) {
-      EXPECT_EQ(s.width.at(2, r), 0);
+      EXPECT_LE(s.width.at(2, r), 0);
       EXPECT_GT(s.width.at(s.cols - 3, r), 0);
     }
   // Layer directions differ (0, 90, 45, 135 degrees from the shape's own).

@@ -87,6 +87,23 @@ TEST(Passes, ChainIntoOneSerpentinePenDownPath) {
   EXPECT_EQ(paths.size(), 1u) << "a thick tapered mark should cost one pen lift";
 }
 
+// A mark that has no width along a stretch in its middle (a tone layer leaving the cells that
+// need it and coming back) is drawn as two pen-down paths: the pen lifts over the gap, it does
+// not draw a nib along the spine there (docs/planning.md, "Serpentine").
+TEST(Passes, LiftOverAStretchWithoutWidth) {
+  for (double w : {0.3, 1.0}) {  // one pass, and several
+    Mark m;
+    for (int i = 0; i <= 40; ++i) m.points.push_back({double(i), 0, i < 10 || i > 30 ? w : 0.0});
+    const auto paths = mark_passes(m, 0.3, 0);
+    ASSERT_GE(paths.size(), 2u) << w;
+    for (const Polyline& p : paths)
+      for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+        const double mid = 0.5 * (p[i].x + p[i + 1].x);
+        EXPECT_FALSE(mid > 10.75 && mid < 30.25) << "pen down over the gap at x = " << mid;
+      }
+  }
+}
+
 TEST(Passes, FixedSinglePassFollowsTheSpine) {
   const Mark m = test::tapered_mark({0, 0}, {40, 0}, 2.0, 50);
   const auto paths = mark_passes(m, 0.4, 1);
