@@ -295,6 +295,22 @@ def open_ends():
             "width": 0.8, "spacing": 2.0, "direction": 15}])
 
 
+def messy():
+    # Paper Section 8.3's augmentations (docs/engine.md, "Choppiness and soft masks"): a
+    # choppiness field growing from 0 (continuous marks) at the top to 0.6 at the bottom, and a
+    # disc whose tone fades over a 15 mm feather inside its edge.
+    bb = [0, 0, 100, 100]
+    res = [50, 50]
+    write("choppiness.json", (100, 100),
+          [{"name": "choppy", "mask": [rect(0, 0, 100, 100)], "resolution": res,
+            "width": 0.45, "spacing": 2.0, "direction": 15,
+            "choppiness": scalar_grid(bb, res, lambda x, y: 0.6 * y / 100)}])
+    write("soft-mask.json", (100, 100),
+          [{"name": "soft", "mask": [circle(50, 50, 45)], "resolution": res,
+            "width": 0.45, "spacing": 1.5, "direction": 30,
+            "ops": [{"op": "feather", "width": 15}]}])
+
+
 if __name__ == "__main__":
     fig02()
     fig21()
@@ -307,3 +323,4 @@ if __name__ == "__main__":
     illustration_a3()
     occlusion()
     open_ends()
+    messy()

@@ -42,6 +42,8 @@ HostShapeView::HostShapeView(const HatchingShape& s) {
   const double* t = reinterpret_cast<const double*>(s.direction.values.data());
   const std::size_t n = s.direction.values.size();
   view_.direction = {doubles(t, 3, n), doubles(t + 1, 3, n), doubles(t + 2, 3, n)};
+  view_.choppiness = doubles(s.choppiness.values.data(), 1, s.choppiness.values.size());
+  view_.opacity = doubles(s.opacity.values.data(), 1, s.opacity.values.size());
   view_.mask = flatten(s.mask, mask_);
   view_.barriers = flatten(s.barriers, barriers_);
   // Roles only where one differs from the paper's barrier: ordinary scenes keep their view.

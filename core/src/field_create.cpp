@@ -94,6 +94,15 @@ bool expand_to_cover(HatchingShape& shape, const BBox& box) {
   solve_grid_laplacian(out.cols, out.rows, roles,
                        {&out.width.values, &out.spacing.values, &chs.xx, &chs.xy, &chs.yy});
   join_channels(chs, out.direction);
+  // Choppiness and opacity: the new cells take the nearest old cell's value.
+  for (ScalarGrid HatchingShape::*g : {&HatchingShape::choppiness, &HatchingShape::opacity})
+    if (!(shape.*g).values.empty()) {
+      out.*g = ScalarGrid(out.cols, out.rows, 0.0);
+      for (int r = 0; r < out.rows; ++r)
+        for (int c = 0; c < out.cols; ++c)
+          (out.*g).at(c, r) = (shape.*g).at(std::clamp(c - left, 0, shape.cols - 1),
+                                            std::clamp(r - top, 0, shape.rows - 1));
+    }
   shape = std::move(out);
   return true;
 }

@@ -48,6 +48,24 @@ bool direction_value(const Fill& f, Vec2 p, double t, Tensor& out) {
 
 }  // namespace
 
+ScalarGrid& scalar_target(HatchingShape& shape, FillField field) {
+  const std::size_t cells = std::size_t(shape.cols) * std::size_t(shape.rows);
+  auto made = [&](ScalarGrid& g, double neutral) -> ScalarGrid& {
+    if (g.size() != cells) g = ScalarGrid(shape.cols, shape.rows, neutral);
+    return g;
+  };
+  switch (field) {
+    case FillField::spacing:
+      return shape.spacing;
+    case FillField::choppiness:
+      return made(shape.choppiness, 0.0);
+    case FillField::opacity:
+      return made(shape.opacity, 1.0);
+    default:
+      return shape.width;
+  }
+}
+
 void apply_fill(HatchingShape& shape, const Fill& f) {
   for (int r = 0; r < shape.rows; ++r)
     for (int c = 0; c < shape.cols; ++c) {
@@ -60,7 +78,7 @@ void apply_fill(HatchingShape& shape, const Fill& f) {
           shape.direction.at(c, r) = mix(shape.direction.at(c, r), value, alpha);
         continue;
       }
-      ScalarGrid& g = f.field == FillField::width ? shape.width : shape.spacing;
+      ScalarGrid& g = scalar_target(shape, f.field);
       const double value = f.value0 + t * (f.value1 - f.value0);
       g.at(c, r) += alpha * (value - g.at(c, r));
     }

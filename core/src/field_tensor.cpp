@@ -112,6 +112,13 @@ void resample_fields(HatchingShape& shape, int cols, int rows) {
       out.spacing.at(c, r) = sample_bilinear(shape.spacing, shape.bbox, p);
       out.direction.at(c, r) = sample_bilinear(shape.direction, shape.bbox, p);
     }
+  for (ScalarGrid HatchingShape::*g : {&HatchingShape::choppiness, &HatchingShape::opacity})
+    if (!(shape.*g).values.empty()) {
+      out.*g = ScalarGrid(cols, rows, 0.0);
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+          (out.*g).at(c, r) = sample_bilinear(shape.*g, shape.bbox, out.cell_centre(c, r));
+    }
   shape = std::move(out);
 }
 

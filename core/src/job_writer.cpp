@@ -98,7 +98,24 @@ void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride) {
   }
 }
 
-void put_shape(Out& out, const HatchingShape& s, double step) {
+// Header byte 22: the extra grids any shape of the scene has.
+std::uint8_t extra_grids(const Scene& scene) {
+  std::uint8_t g = 0;
+  for (const HatchingShape& s : scene.shapes) {
+    if (!s.choppiness.values.empty()) g |= kJobGridChoppiness;
+    if (!s.opacity.values.empty()) g |= kJobGridOpacity;
+  }
+  return g;
+}
+
+void put_extra_grid(Out& out, const ScalarGrid& g, double neutral) {
+  if (g.values.empty())
+    put_grid(out, &neutral, 1, 0);
+  else
+    put_grid(out, g.values.data(), g.values.size(), 1);
+}
+
+void put_shape(Out& out, const HatchingShape& s, double step, std::uint8_t grids) {
   const std::size_t start = out.bytes.size();
   const std::size_t name_bytes = (s.name.size() + 1 + 7) / 8 * 8;
   out.put(std::uint32_t{0});  // record bytes, patched below
@@ -125,6 +142,8 @@ void put_shape(Out& out, const HatchingShape& s, double step) {
   const Tensor* t = s.direction.values.data();
   for (double Tensor::*channel : {&Tensor::xx, &Tensor::xy, &Tensor::yy})
     put_grid(out, n > 0 ? &(t->*channel) : nullptr, n, 3);
+  if (grids & kJobGridChoppiness) put_extra_grid(out, s.choppiness, 0.0);
+  if (grids & kJobGridOpacity) put_extra_grid(out, s.opacity, 1.0);
   put_curves(out, s.mask, s);
   put_curves(out, s.barriers, s);
   if (roles)
@@ -221,7 +240,9 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
   out.put(std::uint32_t{0});  // arena bytes
   out.put(static_cast<std::uint8_t>(options.seeding));
   out.put(gcode ? kJobSectionGcode : std::uint8_t{0});  // the sizes bit comes with its section
-  for (int i = 0; i < 6; ++i) out.put(std::uint8_t{0});
+  const std::uint8_t grids = extra_grids(scene);
+  out.put(grids);
+  for (int i = 0; i < 5; ++i) out.put(std::uint8_t{0});
   out.put(std::uint32_t{0});  // CRC
   std::size_t arena = 0;
   for (const HatchingShape& s : scene.shapes) {
@@ -234,7 +255,7 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
                                "\": " + describe(EngineStatus::invalid_shape));
     arena = std::max(arena, bytes);
     // The resolved step, so that the receiver needs no options to hatch the same marks.
-    put_shape(out, s, engine_step(s, eo));
+    put_shape(out, s, engine_step(s, eo), grids);
   }
   if (gcode) put_gcode(out, *gcode);
   const HatchingShape none;

@@ -30,6 +30,7 @@ void crosshatch_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void blend_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void multi_dir_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void tone_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
+void feather_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void barrier_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 
 }  // namespace burin::ops

@@ -11,6 +11,7 @@
 #include "burin/core/fields.hpp"
 #include "burin/core/mask_boolean.hpp"
 #include "burin/core/ops.hpp"
+#include "burin/core/shape_view.hpp"
 #include "burin/core/tone_target.hpp"
 #include "ops_handlers.hpp"
 #include "ops_reader.hpp"
@@ -102,9 +103,11 @@ void mask_op(const OpReader& op, const OpContext&, Shapes& shapes) {
 namespace {
 FillField read_field(const OpReader& op) {
   const std::string f = op.choice("field");
-  return f == "width"     ? FillField::width
-         : f == "spacing" ? FillField::spacing
-                          : FillField::direction;
+  return f == "width"        ? FillField::width
+         : f == "spacing"    ? FillField::spacing
+         : f == "choppiness" ? FillField::choppiness
+         : f == "opacity"    ? FillField::opacity
+                             : FillField::direction;
 }
 }  // namespace
 
@@ -117,17 +120,21 @@ void fill_op(const OpReader& op, const OpContext&, Shapes& shapes) {
                               : FillKind::radial;
   const bool simple = f.kind == FillKind::simple;
   const bool direction = f.field == FillField::direction;
-  // The registry's range is a width's; a spacing has its own floor.
+  // The registry's range is a width's; a spacing has its own floor, choppiness and opacity
+  // their ceilings.
   const double lo = f.field == FillField::spacing ? kMinSpacing : 0.0;
+  const double hi = f.field == FillField::choppiness ? kMaxChoppiness
+                    : f.field == FillField::opacity  ? 1.0
+                                                     : kInf;
   if (simple) {
     f.alpha0 = f.alpha1 = op.number_or("alpha", 1);
-    if (!direction) f.value0 = f.value1 = op.number("value", lo, kInf);
+    if (!direction) f.value0 = f.value1 = op.number("value", lo, hi);
   } else {
     const auto alphas = op.has("alphas") ? op.pair("alphas") : std::array{1.0, 1.0};
     f.alpha0 = alphas[0];
     f.alpha1 = alphas[1];
     if (!direction) {
-      const auto values = op.pair("values", lo, kInf);
+      const auto values = op.pair("values", lo, hi);
       f.value0 = values[0];
       f.value1 = values[1];
     }
@@ -313,6 +320,11 @@ void blend_op(const OpReader& op, const OpContext&, Shapes& shapes) {
     }
   }
   for (HatchingShape& s : shapes) apply_blend(s, b);
+}
+
+void feather_op(const OpReader& op, const OpContext&, Shapes& shapes) {
+  const double width = op.number("width");
+  for (HatchingShape& s : shapes) apply_feather(s, width);
 }
 
 void multi_dir_op(const OpReader& op, const OpContext&, Shapes& shapes) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "burin/core/fields.hpp"
 #include "burin/core/ops.hpp"
+#include "burin/core/shape_view.hpp"
 #include "scene_json_detail.hpp"
 
 namespace burin::scene_json {
@@ -100,6 +102,34 @@ double read_halo(const json& v, const At& at) {
   return halo;
 }
 
+// A field of fractions (choppiness, opacity): a number or a grid, each value in [0, hi].
+ScalarGrid fraction_field(const json& v, const At& at, int cols, int rows, double hi) {
+  ScalarGrid g = scalar_field(v, at, cols, rows, 0.0, "(a fraction)");
+  for (std::size_t i = 0; i < g.values.size(); ++i)
+    if (g.values[i] > hi) {
+      const At where = v.is_number() ? at : at / "values";
+      where.fail("expected values from 0 to " + format_number(hi) + ", got " +
+                 format_number(g.values[i]));
+    }
+  return g;
+}
+
+// mm of a soft mask's feather (docs/scene-format.md), > 0.
+double read_feather(const json& v, const At& at) {
+  const double f = number(v, at);
+  if (!(f > 0 && f <= kMaxTaper))
+    at.fail("expected a feather width in mm, above 0 and at most " + format_number(kMaxTaper) +
+            ", got " + format_number(f));
+  return f;
+}
+
+// Choppiness and opacity on the shape's final grid (ops may have regridded it).
+void regrid_extras(HatchingShape& s) {
+  const std::size_t cells = std::size_t(s.cols) * std::size_t(s.rows);
+  for (ScalarGrid* g : {&s.choppiness, &s.opacity})
+    if (!g->values.empty() && g->size() != cells) *g = resample(*g, s.cols, s.rows);
+}
+
 bool read_bool(const json& v, const At& at) {
   if (!v.is_boolean()) at.fail("expected true or false, got " + type_name(v));
   return v.get<bool>();
@@ -109,7 +139,7 @@ HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool c
                          double scene_halo) {
   expect_keys(v, at,
               {"name", "pen", "mask", "barriers", "bbox", "resolution", "width", "spacing",
-               "direction", "step", "occludes", "halo", "ops"});
+               "direction", "choppiness", "opacity", "feather", "step", "occludes", "halo", "ops"});
   HatchingShape s;
   const json& name = require(v, at, "name");
   if (!name.is_string() || name.get<std::string>().empty())
@@ -185,6 +215,11 @@ HatchingShape read_shape(const json& v, const At& at, const Scene& scene, bool c
       scalar_field(spacing ? *spacing : default_spacing, at / "spacing", gc, gr, kMinSpacing, "mm");
   s.direction =
       direction_field(direction ? *direction : default_direction, at / "direction", gc, gr);
+  // Paper 8.3's fields, on the grid given here; replay_ops' caller regrids them at the end.
+  if (const json* c = uniform_only("choppiness"))
+    s.choppiness = fraction_field(*c, at / "choppiness", gc, gr, kMaxChoppiness);
+  if (const json* o = uniform_only("opacity"))
+    s.opacity = fraction_field(*o, at / "opacity", gc, gr, 1.0);
   if (const json* o = find(v, "occludes")) s.occludes = read_bool(*o, at / "occludes");
   s.halo = scene_halo;
   if (const json* h = find(v, "halo")) s.halo = read_halo(*h, at / "halo");
@@ -227,14 +262,21 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
       (at / "ops").fail("expected an array of operations, got " + type_name(*ops));
     const bool creates = ops && ops_create_shape(*ops);
     HatchingShape base = read_shape(shapes[i], at, scene, creates, scene_halo);
+    // The feather acts on the mask the recipe leaves (before occlusion cuts it).
+    const json* feather_key = find(shapes[i], "feather");
+    const double feather = feather_key ? read_feather(*feather_key, at / "feather") : 0.0;
     base.paint_layer = int(i);  // crosshatch copies inherit it: layers of one shape
     if (!ops) {
+      regrid_extras(base);
+      if (feather > 0) apply_feather(base, feather);
       scene.shapes.push_back(std::move(base));
       continue;
     }
     for (HatchingShape& s :
          replay_ops(std::move(base), *ops, scene, file, (at / "ops").path, scene_dir)) {
       check_budget(s, at);  // ops may grow the bbox or refine the spacing
+      regrid_extras(s);
+      if (feather > 0) apply_feather(s, feather);
       scene.shapes.push_back(std::move(s));
     }
   }

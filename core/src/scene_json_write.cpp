@@ -24,9 +24,10 @@ bool is_flat(const json& v) {  // numbers, or arrays of numbers: printed on one 
 
 // Keys in the order docs/scene-format.md lists them; others (none today) after, sorted.
 constexpr std::string_view kKeyOrder[] = {
-    "burin",   "canvas",    "occlusion", "halo",     "shapes",     "op",    "name",
-    "pen",     "mask",      "barriers",  "bbox",     "resolution", "width", "height",
-    "spacing", "direction", "step",      "occludes", "ops"};
+    "burin",   "canvas", "occlusion", "halo",      "shapes",     "op",
+    "name",    "pen",    "mask",      "barriers",  "bbox",       "resolution",
+    "width",   "height", "spacing",   "direction", "choppiness", "opacity",
+    "feather", "step",   "occludes",  "ops"};
 
 std::vector<std::string> ordered_keys(const json& object) {
   std::vector<std::string> keys;

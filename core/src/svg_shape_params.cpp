@@ -43,6 +43,8 @@ std::pair<std::string, json> to_scene_key(const std::string& key, const std::str
   if (key == "angle") return {"direction", parse_number(key, value)};
   if (key == "pen") return {"pen", parse_int(key, value)};
   if (key == "halo") return {key, parse_number(key, value)};
+  // Paper 8.3: marks cut into dashes, a soft mask (docs/engine.md, "Choppiness and soft masks").
+  if (key == "choppiness" || key == "feather") return {key, parse_number(key, value)};
   if (key == "occludes") {
     if (value == "yes" || value == "true") return {key, true};
     if (value == "no" || value == "false") return {key, false};
@@ -58,7 +60,7 @@ std::pair<std::string, json> to_scene_key(const std::string& key, const std::str
   throw SvgSyntaxError(
       "unknown shape parameter \"" + key +
       "\" (expected one of: spacing, width, angle, resolution, pen, step, occludes, "
-      "halo)");
+      "halo, choppiness, feather)");
 }
 
 void set_key(json& keys, const std::string& key, const std::string& value) {

@@ -97,8 +97,9 @@ TEST(Job, RoundTripGivesTheSceneShapesBitForBit) {
 }
 
 TEST(Job, HatchingTheJobGivesTheSameMarksAsHatchingTheScene) {
-  for (const char* file : {"default.json", "fig02-barrier.json", "fig27-secondary-seeds.json",
-                           "barrier-width-only.json", "barrier-taper.json"}) {
+  for (const char* file :
+       {"default.json", "fig02-barrier.json", "fig27-secondary-seeds.json",
+        "barrier-width-only.json", "barrier-taper.json", "choppiness.json", "soft-mask.json"}) {
     SCOPED_TRACE(file);
     const Scene scene = load_scene(scene_file(file));
     for (Seeding seeding : {Seeding::neighbour, Seeding::grid}) {

@@ -10,7 +10,9 @@ set(scenes
   default ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
   fig02-barrier ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-barrier.json
   barrier-width-only ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-width-only.json
-  barrier-taper ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-taper.json)
+  barrier-taper ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-taper.json
+  choppiness ${PROJECT_SOURCE_DIR}/configs/scenes/choppiness.json
+  soft-mask ${PROJECT_SOURCE_DIR}/configs/scenes/soft-mask.json)
 
 if(BURIN_ARM_GXX AND BURIN_QEMU_ARM AND BURIN_PYTHON3)
   include(ExternalProject)

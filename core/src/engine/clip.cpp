@@ -11,10 +11,6 @@
 namespace burin::engine {
 
 namespace {
-MarkPoint lerp(const MarkPoint& a, const MarkPoint& b, double t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.width + (b.width - a.width) * t};
-}
-
 // A chord of length h across an arc of radius r lies h^2 / 8r inside it: 2.5 % of d_sep at
 // r = 10 mm with h = d_sep = 2 mm, and the next mark out is that much closer to this one's
 // chords than to its arc (vortex disc CV 0.007 -> 0.006). Steps sagging more than this fraction
@@ -150,6 +146,21 @@ void Engine::emit_range(std::size_t first, std::size_t last) {
   bool inked = false;
   for (std::size_t i = first; i <= last && !inked; ++i) inked = points_[i].width > 0;
   if (!inked) return;
+  if (shape_.choppiness.count > 0) {
+    emit_chopped(first, last);
+    return;
+  }
+  emit_view(first, last);
+}
+
+void Engine::emit_view(std::size_t first, std::size_t last) {
+  if (shape_.opacity.count > 0)
+    emit_faded(first, last);
+  else
+    emit_mark(first, last);
+}
+
+void Engine::emit_mark(std::size_t first, std::size_t last) {
   MarkView view;
   view.shape = shape_.name;
   view.shape_index = options_.shape_index;
@@ -180,7 +191,7 @@ EngineStatus Engine::emit(std::size_t lo, std::size_t hi) {
   for (std::size_t i = lo; i < hi; ++i) {
     const MarkPoint a = points_[i], b = points_[i + 1];
     state = mask_.walk({a.x, a.y}, {b.x, b.y}, state, [&](double t, bool in) {
-      const MarkPoint cut = lerp(a, b, t);
+      const MarkPoint cut = lerp_point(a, b, t);
       if (in) {  // entering: the piece starts at the cut, in slot i
         open = true;
         start = i;

@@ -38,6 +38,11 @@ struct Plan {
   std::size_t secondary_capacity = 0;
 };
 
+// The point a fraction t along a -> b (position and width).
+inline MarkPoint lerp_point(const MarkPoint& a, const MarkPoint& b, double t) {
+  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.width + (b.width - a.width) * t};
+}
+
 // Data a streamline carries where the field is indeterminate (6.5); stored with secondary seeds.
 struct Known {
   double width = 0;    // mm
@@ -119,6 +124,18 @@ class Engine {
   // Widths scaled to 0 over end_taper_ mm at the ends that stopped on a tapering barrier.
   void taper_ends(std::size_t lo, std::size_t hi);
   void emit_range(std::size_t first, std::size_t last);
+  // The piece [first, last] as it goes out: faded by the opacity field when there is one.
+  void emit_view(std::size_t first, std::size_t last);
+  void emit_mark(std::size_t first, std::size_t last);  // to the sink, as it is
+  // chop.cpp: pieces cut into dashes by the choppiness and opacity fields.
+  double grid_at(const GridValues& g, Vec2 p, double lo, double hi) const;
+  template <class Dash>
+  void chop_dashes(std::size_t first, std::size_t last, double total, Dash&& dash) const;
+  // The stretch [a, b] (arc length from points_[first]) of the piece, through emit_view, or
+  // straight to the sink when `faded`.
+  void emit_between(std::size_t first, std::size_t last, double a, double b, bool faded);
+  void emit_chopped(std::size_t first, std::size_t last);
+  void emit_faded(std::size_t first, std::size_t last);
 
   const SegmentGrid* barriers() const {
     return plan_.barrier_segments > 0 ? &barrier_grid_ : nullptr;
@@ -173,9 +190,11 @@ class Engine {
   Vec2 gap_pending_[2];        // that point's candidates not yet tried
   int gap_pending_count_ = 0;
   bool centre_tried_ = false;
-  bool snap_seed_ = false;        // the seed in hand is a grid seed of grid or line seeding
-  bool curved_ = false;           // the streamline in progress took an RK4 step
-  double end_taper_[2] = {0, 0};  // mm: taper of the barrier the forward, backward end met
+  bool snap_seed_ = false;         // the seed in hand is a grid seed of grid or line seeding
+  bool curved_ = false;            // the streamline in progress took an RK4 step
+  double end_taper_[2] = {0, 0};   // mm: taper of the barrier the forward, backward end met
+  std::uint32_t chop_serial_ = 0;  // pieces chopped so far: the key of each one's break phases
+  std::uint32_t fade_serial_ = 0;  // pieces faded so far: the key of each one's phase
   // Stored points that rejected the latest seeds (each stays in the occupancy grid: only
   // points newer than a rejection are ever rolled back).
   static constexpr std::size_t kWitnesses = 4;

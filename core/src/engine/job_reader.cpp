@@ -121,8 +121,8 @@ Parse parse_grid(const std::uint8_t* p, std::uint64_t room, std::uint64_t cells,
 }
 
 // Parses the record at `offset` into `size`; fills `shape` if given.
-Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, ShapeView* shape,
-                   std::size_t& record_size) {
+Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, std::uint8_t extra,
+                   ShapeView* shape, std::size_t& record_size) {
   if (end - offset < kJobRecordHeaderBytes) return Parse::bad_record;
   const std::uint8_t* r = b + offset;
   const std::uint32_t size = u32_at(r), name_bytes = u32_at(r + 4);
@@ -139,9 +139,12 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, S
   if (fixed > size) return Parse::bad_record;
   const std::uint8_t* name = r + kJobRecordHeaderBytes;
   if (std::memchr(name, 0, name_bytes) == nullptr) return Parse::bad_record;
-  GridValues grid[kJobGridCount];
+  GridValues grid[kJobGridCount + 2];  // the five, choppiness, opacity
+  const std::size_t grids =
+      kJobGridCount + ((extra & kJobGridChoppiness) ? 1 : 0) + ((extra & kJobGridOpacity) ? 1 : 0);
   std::uint64_t grid_bytes = 0;
-  for (GridValues& g : grid) {
+  for (std::size_t gi = 0; gi < grids; ++gi) {
+    GridValues& g = grid[gi];
     std::uint64_t n = 0;
     const Parse p =
         parse_grid(name + name_bytes + grid_bytes, size - fixed - grid_bytes, cells, g, n);
@@ -188,6 +191,9 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, S
     shape->width = grid[0];
     shape->spacing = grid[1];
     shape->direction = {grid[2], grid[3], grid[4]};
+    std::size_t next = kJobGridCount;
+    shape->choppiness = (extra & kJobGridChoppiness) ? grid[next++] : GridValues{};
+    shape->opacity = (extra & kJobGridOpacity) ? grid[next] : GridValues{};
     shape->mask = {reinterpret_cast<const Vec2*>(mask_points),
                    reinterpret_cast<const std::uint32_t*>(mask_ends), mc};
     shape->barriers = {reinterpret_cast<const Vec2*>(barrier_points),
@@ -289,7 +295,9 @@ JobStatus read_job_header(const std::uint8_t* b, std::size_t n, JobHeader& h) {
   h.seeding = static_cast<Seeding>(b[20]);
   h.sections = b[21];
   if (h.sections & ~(kJobSectionGcode | kJobSectionSizes)) return JobStatus::bad_version;
-  for (int i = 22; i < 28; ++i)
+  h.grids = b[22];
+  if (h.grids & ~(kJobGridChoppiness | kJobGridOpacity)) return JobStatus::bad_version;
+  for (int i = 23; i < 28; ++i)
     if (b[i] != 0) return JobStatus::bad_version;  // reserved bytes a later version may use
   return JobStatus::ok;
 }
@@ -305,7 +313,7 @@ JobStatus check_job(const std::uint8_t* b, std::size_t n, JobHeader& h) {
   std::size_t offset = kJobHeaderBytes;
   for (std::uint32_t i = 0; i < h.shape_count; ++i) {
     std::size_t size = 0;
-    const Parse p = parse_record(b, offset, h.total_bytes, nullptr, size);
+    const Parse p = parse_record(b, offset, h.total_bytes, h.grids, nullptr, size);
     if (p != Parse::ok) return p == Parse::bad_value ? JobStatus::bad_value : JobStatus::bad_record;
     offset += size;
   }
@@ -348,12 +356,13 @@ EngineSizes read_job_sizes(const std::uint8_t* bytes, const JobHeader& header,
 JobShapes::JobShapes(const std::uint8_t* bytes, const JobHeader& header)
     : bytes_(bytes),
       offset_(kJobHeaderBytes),
-      end_(header.records_end ? header.records_end : header.total_bytes) {}
+      end_(header.records_end ? header.records_end : header.total_bytes),
+      grids_(header.grids) {}
 
 bool JobShapes::next(ShapeView& shape) {
   if (offset_ >= end_) return false;
   std::size_t size = 0;
-  if (parse_record(bytes_, offset_, end_, &shape, size) != Parse::ok) return false;
+  if (parse_record(bytes_, offset_, end_, grids_, &shape, size) != Parse::ok) return false;
   offset_ += size;
   return true;
 }

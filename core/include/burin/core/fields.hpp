@@ -68,7 +68,15 @@ void create_from_curve(HatchingShape& shape, const Polyline& curve, double spaci
 bool expand_to_cover(HatchingShape& shape, const BBox& box);
 
 // ---- 4.3 fills ----
-enum class FillField { width, spacing, direction };
+enum class FillField { width, spacing, direction, choppiness, opacity };
+// ---- soft masks (paper 8.3) ----
+// Multiplies the opacity (1 where there is none yet) at each cell centre by its depth inside
+// the mask over `width` mm, clamped to [0, 1]: the tone fades from the mask's edge inwards.
+void apply_feather(HatchingShape& shape, double width);
+// The grid a scalar fill writes: width, spacing, or choppiness / opacity made at their
+// neutral value (0 / 1) when the shape has none yet.
+ScalarGrid& scalar_target(HatchingShape& shape, FillField field);
+
 enum class FillKind { simple, linear, radial };
 enum class RadialMode { source, vortex };
 struct Fill {

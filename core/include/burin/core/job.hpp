@@ -9,7 +9,8 @@
 //     8 u32 total bytes (header included)      12 u32 shape count
 //    16 u32 arena bytes (largest engine_bytes_needed() of any shape, measured by the writer)
 //    20 u8 seeding (0 grid, 1 line, 2 neighbour)  21 u8 sections (bit 0: a G-code section
-//    follows the shape records)  22..27 zero
+//    follows the shape records)  22 u8 extra grids (bit 0: every record holds a choppiness
+//    grid, bit 1: an opacity grid; JobGrid)  23..27 zero
 //    28 u32 CRC-32 (IEEE) of bytes [0, 28) and [32, total)
 //   then per shape a record, 8-aligned:
 //     0 u32 record bytes  4 u32 name bytes (with NUL, padded to 8)  8 i32 pen
@@ -20,6 +21,9 @@
 //      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2..7 zero
 //    and its values: f64[cells], or one f64 (uniform), or i32[cells] padded to 8 (dec32:
 //    value = m / 10^k, correctly rounded; the writer picks it only where that is exact);
+//    then, as header byte 22 says, choppiness and opacity grids in the same codings (a shape
+//    without one holds it uniform at 0 / 1, which hatches as none); a writer sets the byte
+//    only when a shape has one, so other jobs keep their bytes;
 //    u32 mask ends[curves] (padded to 8), f64 mask points[2 n] (x y, mm),
 //    u32 barrier ends[curves] (padded to 8), f64 barrier points[2 n],
 //    and when roles > 0, per barrier 16 bytes (BarrierRole, burin/core/barrier_role.hpp):
@@ -70,6 +74,9 @@ enum class GridCoding : std::uint8_t {
   dec32 = 2,    // one i32 m per cell and a decimal count k: value m / 10^k
 };
 constexpr std::size_t kJobGridCount = 5;  // width, spacing, tensor xx, xy, yy
+// Bits of header byte 22: the extra grids every record holds after the five.
+constexpr std::uint8_t kJobGridChoppiness = 1;
+constexpr std::uint8_t kJobGridOpacity = 2;
 constexpr std::size_t kJobGridHeaderBytes = 8;
 constexpr int kJobMaxDecimals = 9;
 
@@ -141,6 +148,7 @@ struct JobHeader {
   std::uint32_t arena_bytes = 0;
   Seeding seeding = Seeding::neighbour;
   std::uint8_t sections = 0;      // header byte 21
+  std::uint8_t grids = 0;         // header byte 22: kJobGridChoppiness | kJobGridOpacity
   std::uint32_t records_end = 0;  // set by check_job: where the shape records end
   std::uint32_t sizes_at = 0;     // set by check_job: where the sizes section starts (or 0)
 };
@@ -168,6 +176,7 @@ class JobShapes {
   const std::uint8_t* bytes_;
   std::size_t offset_;
   std::size_t end_;
+  std::uint8_t grids_;
 };
 
 }  // namespace burin

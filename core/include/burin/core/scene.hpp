@@ -11,13 +11,17 @@ namespace burin {
 
 struct HatchingShape {
   std::string name;
-  int pen = 1;                     // pen / layer number (>= 1); plotted one pen after another
-  BBox bbox;                       // mm
-  int cols = 0, rows = 0;          // field resolution
-  ScalarGrid width;                // mm, mark width at each cell centre
-  ScalarGrid spacing;              // mm, distance between mark spines (d_sep)
-  TensorGrid direction;            // structure tensors
-  std::vector<Polyline> mask;      // closed curves, even-odd, may nest, never intersect
+  int pen = 1;             // pen / layer number (>= 1); plotted one pen after another
+  BBox bbox;               // mm
+  int cols = 0, rows = 0;  // field resolution
+  ScalarGrid width;        // mm, mark width at each cell centre
+  ScalarGrid spacing;      // mm, distance between mark spines (d_sep)
+  TensorGrid direction;    // structure tensors
+  // Paper Section 8.3's augmentations, each empty (none) or cols x rows once the scene is
+  // loaded (docs/engine.md, "Choppiness and soft masks"):
+  ScalarGrid choppiness;       // 0 continuous marks .. kMaxChoppiness: marks cut into dashes
+  ScalarGrid opacity;          // 1 full tone .. 0 none: ink per unit length of mark (soft masks)
+  std::vector<Polyline> mask;  // closed curves, even-odd, may nest, never intersect
   std::vector<Polyline> barriers;  // open polylines
   // Empty (every barrier the paper's: stops streamlines, splits every field) or one per barrier.
   std::vector<BarrierRole> barrier_roles;

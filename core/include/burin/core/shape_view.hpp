@@ -12,6 +12,9 @@
 
 namespace burin {
 
+// Choppiness above this would ask for marks a tenth of their continuous length and shorter.
+constexpr double kMaxChoppiness = 0.9;
+
 // Curves stored back to back: curve i is points[ends[i-1] .. ends[i]) (ends[-1] = 0).
 struct PolylineList {
   const Vec2* points = nullptr;
@@ -68,6 +71,11 @@ struct ShapeView {
   GridValues width;        // mm
   GridValues spacing;      // mm
   TensorValues direction;
+  // Choppiness c in [0, kMaxChoppiness] per cell (docs/engine.md, "Choppiness"); count 0: none,
+  // every mark continuous (the paper's).
+  GridValues choppiness;
+  // Opacity in [0, 1] per cell (a soft mask's fade: ink per unit length of mark); count 0: none.
+  GridValues opacity;
   PolylineList mask;                           // closed curves, even-odd
   PolylineList barriers;                       // open polylines
   const BarrierRole* barrier_roles = nullptr;  // null: all ordinary; else barriers.count roles
