@@ -3,6 +3,7 @@
 // generation of a scene with barriers, a nested mask and varying fields, in every seeding mode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -144,10 +145,27 @@ HatchingShape scene_with_barrier_roles() {
   return s;
 }
 
-class EngineAllocScenes : public ::testing::TestWithParam<bool> {};
+// The same with roles, choppiness rising across the shape and a feathered opacity (paper 8.3:
+// the emitter cuts marks into dashes).
+HatchingShape scene_with_messy_marks() {
+  HatchingShape s = scene_with_barrier_roles();
+  s.choppiness = ScalarGrid(s.cols, s.rows, 0.0);
+  s.opacity = ScalarGrid(s.cols, s.rows, 1.0);
+  for (int r = 0; r < s.rows; ++r)
+    for (int c = 0; c < s.cols; ++c) {
+      s.choppiness.at(c, r) = 0.8 * c / s.cols;
+      s.opacity.at(c, r) = std::min(1.0, 2.0 * r / s.rows);
+    }
+  return s;
+}
+
+enum class AllocCase { paper, roles, messy };
+class EngineAllocScenes : public ::testing::TestWithParam<AllocCase> {};
 
 TEST_P(EngineAllocScenes, FullGenerationWithBarriersAllocatesNothing) {
-  const HatchingShape shape = GetParam() ? scene_with_barrier_roles() : scene_with_barriers();
+  const HatchingShape shape = GetParam() == AllocCase::paper   ? scene_with_barriers()
+                              : GetParam() == AllocCase::roles ? scene_with_barrier_roles()
+                                                               : scene_with_messy_marks();
   // The engine proper runs on a view (as on the MCU); building the view over a HatchingShape
   // flattens its curves, which allocates, and happens before the engine starts.
   const HostShapeView view(shape);
@@ -171,9 +189,12 @@ TEST_P(EngineAllocScenes, FullGenerationWithBarriersAllocatesNothing) {
     EXPECT_LE(run.arena_used, bytes);
   }
 }
-INSTANTIATE_TEST_SUITE_P(EngineAlloc, EngineAllocScenes, ::testing::Values(false, true),
-                         [](const ::testing::TestParamInfo<bool>& param_info) {
-                           return param_info.param ? "roles" : "paper";
+INSTANTIATE_TEST_SUITE_P(EngineAlloc, EngineAllocScenes,
+                         ::testing::Values(AllocCase::paper, AllocCase::roles, AllocCase::messy),
+                         [](const ::testing::TestParamInfo<AllocCase>& param_info) {
+                           return param_info.param == AllocCase::paper   ? "paper"
+                                  : param_info.param == AllocCase::roles ? "roles"
+                                                                         : "messy";
                          });
 
 }  // namespace

@@ -62,6 +62,9 @@ struct Line {
   double offset = 0;
   std::vector<std::pair<double, double>> spans;
   std::vector<double> breaks;
+  double relative(double along) const {
+    return (along - spans.front().first) / (spans.back().second - spans.front().first);
+  }
 };
 std::vector<Line> lines_of(const std::vector<Mark>& dashes) {
   std::vector<std::pair<double, std::pair<double, double>>> all;
@@ -139,8 +142,10 @@ TEST(Choppiness, DashesAreShorterByOneMinusCWithTheSameInkAndNoSeam) {
           }
         }
         if (line.breaks.empty() || next.breaks.empty()) continue;
-        x.push_back(line.breaks.front());
-        y.push_back(next.breaks.front());
+        // Where along its line each break lies (0 .. 1): lines of different extents (the
+        // square's corners) would correlate absolute positions without any seam.
+        x.push_back(line.relative(line.breaks.front()));
+        y.push_back(next.relative(next.breaks.front()));
       }
       const double r_xy = pearson(x, y);
       const double aligned_share = double(aligned) / double(tested);
@@ -155,7 +160,7 @@ TEST(Choppiness, DashesAreShorterByOneMinusCWithTheSameInkAndNoSeam) {
       // No seam: a break has one of the next line's within one spacing about as often as
       // independent uniform positions give (c / (1 - c) breaks x 2 x 2 mm / ~100 mm: 1 % at
       // c 0.2, 4 % at 0.5), not the ~100 % of aligned breaks; at c 0.5 (one break a line)
-      // the positions of neighbours' breaks are uncorrelated too.
+      // the places of neighbours' breaks along their lines are uncorrelated too.
       EXPECT_GE(tested, 10u);
       EXPECT_LE(aligned_share, 0.10) << int(seeding) << " c " << c;
       if (c == 0.5) {

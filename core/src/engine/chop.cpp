@@ -8,7 +8,7 @@
 // from a hash of the piece's serial number and j). With c constant that is c / (1 - c) breaks
 // on average, so 1 / (1 - c) dashes of mean length (1 - c) L; each break lies uniformly in its
 // unit of the integral, independently of every other piece, so neighbouring marks break at
-// unrelated places (no seam). Each break opens a gap of half the spacing there, and the widths
+// unrelated places (no seam). Each break opens a gap of one spacing there, and the widths
 // of the whole piece are scaled by L / (total dash length): the ink per unit area (the blurred
 // tone) stays the continuous mark's.
 //
@@ -28,12 +28,16 @@
 namespace burin::engine {
 
 namespace {
-// A gap of half the spacing reads as a break at viewing distance and costs ~1 % of a 50 mm
-// mark's ink per break, which the widths give back.
-constexpr double kGapFraction = 0.5;
+// A gap as wide as the space between the marks reads as a break (a round nib's ends take w of
+// it back: half the spacing showed 0.55 mm of paper at 0.45 mm widths, hardly a break) and
+// costs 2 % of an 84 mm mark's ink per break, which the widths give back.
+constexpr double kGapFraction = 1.0;
 // The fade's period in smallest spacings: the tone metric's blur (sigma >= 1.5 spacings)
 // leaves exp(-2 pi^2 (1.5 / 2)^2) ~ 1e-5 of its ripple.
 constexpr double kFadePeriod = 2;
+// A piece whose gaps would take more than a third of its ink stays whole: its dashes would
+// need widths over 1.5 x the field's to keep the tone (a stub barely longer than its gap).
+constexpr double kMaxWidthScale = 1.5;
 
 // lowbias32 (Wellons): a 32-bit mix with no state, the same on the host and the firmware.
 std::uint32_t mix(std::uint32_t x) {
@@ -144,7 +148,7 @@ void Engine::emit_chopped(std::size_t first, std::size_t last) {
   const double total = arc_length(points_, first, last);
   double inked = 0;
   if (total > 0) chop_dashes(first, last, total, [&](double a, double b) { inked += b - a; });
-  if (!(inked > 0) || inked >= total) {  // unbroken, or a stub shorter than its one gap
+  if (!(inked > 0) || inked >= total || total > kMaxWidthScale * inked) {  // unbroken, a stub
     emit_view(first, last);
     ++chop_serial_;
     return;
