@@ -367,6 +367,18 @@ std::vector<OpSpec> make_registry() {
          .help = "feather width, mm"}},
        "burin shape feather s.json --width 10",
        feather_op},
+      {"opacity_image",
+       "opacity-image",
+       "Soft mask from a picture (PNG/JPEG): white keeps the tone, black removes it "
+       "(multiplies the opacity, averaged per cell)",
+       {{.key = "image", .kind = K::path, .required = true, .help = "PNG or JPEG file"},
+        {.key = "place",
+         .kind = K::choice,
+         .fallback = "bbox",
+         .help = "stretched over the shape's bbox | the canvas",
+         .choices = {"bbox", "canvas"}}},
+       "burin shape opacity_image s.json --image vignette.png",
+       opacity_image_op},
   };
 }
 

@@ -31,6 +31,7 @@ void blend_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void multi_dir_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void tone_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void feather_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
+void opacity_image_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void barrier_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 
 }  // namespace burin::ops

@@ -184,6 +184,18 @@ void width_from_image_op(const OpReader& op, const OpContext& cx, Shapes& shapes
 }
 
 namespace {
+// The op's "image": a PNG or JPEG file relative to the scene, or an SVG <image>'s data: URI.
+GreyImage read_image(const OpReader& op, const OpContext& cx) {
+  const std::string image = op.text("image");
+  try {
+    if (image.rfind("data:", 0) == 0)  // embedded (an SVG <image>'s data: URI)
+      return decode_grey_image(data_uri_bytes(image), "the embedded image");
+    return load_grey_image(resolve(cx.scene_dir, image));
+  } catch (const std::runtime_error& e) {
+    op.fail("image", e.what());
+  }
+}
+
 // The tone target of a tone op: exactly one of image, tones (rows of numbers) or value.
 GreyImage read_tone_source(const OpReader& op, const OpContext& cx) {
   const int given = int(op.has("image")) + int(op.has("tones")) + int(op.has("value"));
@@ -191,16 +203,7 @@ GreyImage read_tone_source(const OpReader& op, const OpContext& cx) {
     op.fail("",
             "expected exactly one tone target: \"image\" (PNG/JPEG), \"tones\" (rows of "
             "numbers, 0 white .. 1 black) or \"value\" (one tone)");
-  if (op.has("image")) {
-    const std::string image = op.text("image");
-    try {
-      if (image.rfind("data:", 0) == 0)  // embedded (an SVG <image>'s data: URI)
-        return decode_grey_image(data_uri_bytes(image), "the embedded image");
-      return load_grey_image(resolve(cx.scene_dir, image));
-    } catch (const std::runtime_error& e) {
-      op.fail("image", e.what());
-    }
-  }
+  if (op.has("image")) return read_image(op, cx);
   if (op.has("value")) return GreyImage{1, 1, {op.number("value")}};
   const auto rows = op.table("tones");
   GreyImage g{int(rows.front().size()), int(rows.size()), {}};
@@ -325,6 +328,21 @@ void blend_op(const OpReader& op, const OpContext&, Shapes& shapes) {
 void feather_op(const OpReader& op, const OpContext&, Shapes& shapes) {
   const double width = op.number("width");
   for (HatchingShape& s : shapes) apply_feather(s, width);
+}
+
+void opacity_image_op(const OpReader& op, const OpContext& cx, Shapes& shapes) {
+  // A soft mask as image editors paint one: white keeps the tone, black takes it away. Cells
+  // off the picture keep theirs.
+  ToneTarget target;
+  target.tone = read_image(op, cx);
+  const bool on_canvas = op.choice_or("place", "bbox") == "canvas";
+  for (HatchingShape& s : shapes) {
+    target.place = on_canvas ? BBox{0, 0, cx.scene.canvas_width, cx.scene.canvas_height} : s.bbox;
+    const std::vector<double> dark = tone_on_grid(s, target);
+    ScalarGrid& opacity = scalar_target(s, FillField::opacity);
+    for (std::size_t i = 0; i < opacity.values.size(); ++i)
+      opacity.values[i] *= 1 - std::clamp(dark[i], 0.0, 1.0);
+  }
 }
 
 void multi_dir_op(const OpReader& op, const OpContext&, Shapes& shapes) {

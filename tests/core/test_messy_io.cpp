@@ -79,6 +79,22 @@ TEST(MessyIo, FillAndFeatherOpsSetTheFields) {
   EXPECT_EQ(k.shapes[0].opacity.values, h.opacity.values);
 }
 
+// A 2 x 1 greyscale PNG, black | white, stretched over the bbox: no tone on the left half,
+// the full tone on the right.
+TEST(MessyIo, AnOpacityImageMasksWhereItIsBlack) {
+  const std::string png =
+      "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAAAAADRSSBWAAAAC0lEQVR4nGNg+"
+      "A8AAQIBAEK+vGgAAAAASUVORK5CYII=";
+  const Scene s = parse_scene_json(
+      scene_with("", R"([{"op": "opacity_image", "image": ")" + png + R"("}])"), "s.json");
+  const ScalarGrid& o = s.shapes[0].opacity;
+  ASSERT_EQ(o.size(), 2500u);
+  EXPECT_NEAR(o.at(10, 20), 0.0, 1e-9);
+  EXPECT_NEAR(o.at(40, 20), 1.0, 1e-9);
+  EXPECT_TRUE(has(load_error(scene_with("", R"([{"op": "opacity_image", "image": "nope.png"}])")),
+                  "/shapes/0/ops/0/image"));
+}
+
 TEST(MessyIo, InkscapeLayerWordsGiveTheKeys) {
   const std::string svg =
       R"(<?xml version="1.0"?><svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="100mm" height="100mm" viewBox="0 0 100 100"><g inkscape:groupmode="layer" id="layer1" inkscape:label="fur choppiness=0.5 feather=8"><rect id="mask-r" x="10" y="10" width="80" height="80"/></g></svg>)";
