@@ -100,8 +100,8 @@ ScalarGrid fraction_field(const json& v, const At& at, int cols, int rows, doubl
   for (std::size_t i = 0; i < g.values.size(); ++i)
     if (g.values[i] > hi) {
       const At where = v.is_number() ? at : at / "values";
-      where.fail("expected values from 0 to " + format_number(hi) + ", got " +
-                 format_number(g.values[i]));
+      where.fail("expected values from 0 to " + format_short(hi) + ", got " +
+                 format_short(g.values[i]));
     }
   return g;
 }
@@ -110,8 +110,8 @@ ScalarGrid fraction_field(const json& v, const At& at, int cols, int rows, doubl
 double read_feather(const json& v, const At& at) {
   const double f = number(v, at);
   if (!(f > 0 && f <= kMaxTaper))
-    at.fail("expected a feather width in mm, above 0 and at most " + format_number(kMaxTaper) +
-            ", got " + format_number(f));
+    at.fail("expected a feather width in mm, above 0 and at most " + format_short(kMaxTaper) +
+            ", got " + format_short(f));
   return f;
 }
 
