@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
@@ -75,18 +77,67 @@ int exact_decimals(const double* v, std::size_t n, std::size_t stride) {
   return -1;
 }
 
-// One grid in its smallest exact coding: uniform, dec32, else f64.
+std::uint64_t bits_of(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// The grid's distinct doubles (by bits, so -0.0 stays itself) in order of first appearance,
+// and each cell's index into them; empty when there are more than a palette holds.
+struct Palette {
+  std::vector<double> entries;
+  std::vector<std::uint32_t> index;
+};
+Palette palette_of(const double* v, std::size_t n, std::size_t stride) {
+  Palette p;
+  std::map<std::uint64_t, std::uint32_t> seen;
+  p.index.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [it, added] = seen.emplace(bits_of(v[i * stride]), std::uint32_t(seen.size()));
+    if (added) {
+      if (p.entries.size() == kJobPalette16Max) return {};
+      p.entries.push_back(v[i * stride]);
+    }
+    p.index.push_back(it->second);
+  }
+  return p;
+}
+
+std::size_t palette_bytes(const Palette& p, GridCoding coding) {
+  const std::size_t per_cell = coding == GridCoding::palette8 ? 1 : 2;
+  return 8 * p.entries.size() + (per_cell * p.index.size() + 7) / 8 * 8;
+}
+
+// One grid in its smallest exact coding: uniform, dec32, else a palette where that is smaller
+// than f64 (only grids no decimal coding fits, so jobs of typed-in fields keep their bytes).
 void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride) {
   bool uniform = n > 0;
   for (std::size_t i = 1; i < n && uniform; ++i) uniform = same_bits(v[i * stride], v[0]);
   const int k = uniform ? -1 : exact_decimals(v, n, stride);
-  const GridCoding coding = uniform  ? GridCoding::uniform
-                            : k >= 0 ? GridCoding::dec32
-                                     : GridCoding::f64;
+  GridCoding coding = uniform ? GridCoding::uniform : k >= 0 ? GridCoding::dec32 : GridCoding::f64;
+  Palette pal;
+  if (coding == GridCoding::f64) {
+    pal = palette_of(v, n, stride);
+    const GridCoding narrowest =
+        pal.entries.size() <= kJobPalette8Max ? GridCoding::palette8 : GridCoding::palette16;
+    if (!pal.entries.empty() && palette_bytes(pal, narrowest) < 8 * n) coding = narrowest;
+  }
+  const bool palette = coding == GridCoding::palette8 || coding == GridCoding::palette16;
   out.put(static_cast<std::uint8_t>(coding));
   out.put(static_cast<std::uint8_t>(k >= 0 ? k : 0));
-  for (std::size_t i = 2; i < kJobGridHeaderBytes; ++i) out.put(std::uint8_t{0});
-  if (coding == GridCoding::uniform) {
+  out.put(std::uint16_t{0});
+  out.put(std::uint32_t(palette ? pal.entries.size() : 0));
+  if (palette) {
+    for (double e : pal.entries) out.put(e);
+    for (std::uint32_t i : pal.index) {
+      if (coding == GridCoding::palette8)
+        out.put(static_cast<std::uint8_t>(i));
+      else
+        out.put(static_cast<std::uint16_t>(i));
+    }
+    out.pad8();
+  } else if (coding == GridCoding::uniform) {
     out.put(v[0]);
   } else if (coding == GridCoding::dec32) {
     double scale = 1;

@@ -300,6 +300,66 @@ TEST(Job, DecimalAndUniformGridsAreCodedCompactlyAndExactly) {
   expect_same_grids(v, s);
 }
 
+// Computed fields (a shape with ops): no decimals, but few distinct doubles. A palette holds
+// each once; the grids come back bit for bit and the job hatches the scene's marks.
+TEST(Job, RepeatingComputedGridsGoAsPalettesExactly) {
+  const Scene scene = load_scene(scene_file("fig02-barrier.json"));
+  HatchingShape s = scene.shapes.at(0);
+  const std::size_t cells = s.width.values.size();
+  ASSERT_GE(cells, 1000u);
+  // Width: 40 values 0.2 + i / 97, which no decimal coding gives exactly; the spacings stay the
+  // scene's.
+  for (std::size_t i = 0; i < cells; ++i) {
+    s.width.values[i] = 0.2 + double(i % 40) / 97;
+    const double a = double(i % 300) / 47;  // 300 directions: more than a u8 index holds
+    s.direction.values[i] = {std::cos(a) * std::cos(a), std::cos(a) * std::sin(a),
+                             std::sin(a) * std::sin(a)};
+  }
+  Scene one;
+  one.shapes = {s};
+  const std::vector<std::uint8_t> bytes = pack_job(one, {});
+  const std::size_t name = (s.name.size() + 1 + 7) / 8 * 8;
+  const std::size_t width = kJobHeaderBytes + kJobRecordHeaderBytes + name;
+  EXPECT_EQ(bytes[width], std::uint8_t(GridCoding::palette8));
+  std::uint32_t n = 0;
+  std::memcpy(&n, &bytes[width + 4], 4);
+  EXPECT_EQ(n, 40u);
+  const std::size_t width_bytes = kJobGridHeaderBytes + 8 * 40 + (cells + 7) / 8 * 8;
+  const std::size_t spacing = width + width_bytes;
+  const std::uint8_t sc = bytes[spacing];
+  ASSERT_LE(sc, std::uint8_t(GridCoding::dec32));
+  const std::size_t xx = spacing + kJobGridHeaderBytes +
+                         (sc == std::uint8_t(GridCoding::uniform) ? 8 : (4 * cells + 7) / 8 * 8);
+  EXPECT_EQ(bytes[xx], std::uint8_t(GridCoding::palette16));
+  // Far less than the five grids as doubles would take.
+  EXPECT_LT(bytes.size(), 5 * 8 * cells / 2);
+  Aligned job(bytes);
+  JobHeader h;
+  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+  {
+    JobShapes shapes(job.data(), h);
+    ShapeView v;
+    ASSERT_TRUE(shapes.next(v));
+    expect_same_grids(v, s);
+  }
+  expect_same_marks(hatch_scene(one, {}), hatch_job(job.data(), h));
+
+  // Damage: an index past the palette, an empty palette, a u8 palette over 256 entries.
+  auto status_with = [&](std::size_t at, std::uint8_t v) {
+    std::vector<std::uint8_t> b = bytes;
+    b[at] = v;
+    Aligned damaged(with_crc(b));
+    JobHeader dh;
+    return check_job(damaged.data(), damaged.size, dh);
+  };
+  const std::size_t first_index = width + kJobGridHeaderBytes + 8 * 40;
+  EXPECT_EQ(status_with(first_index, 40), JobStatus::bad_record);
+  EXPECT_EQ(status_with(first_index, 39), JobStatus::ok);
+  EXPECT_EQ(status_with(width + 4, 0), JobStatus::bad_record);
+  EXPECT_EQ(status_with(width + 5, 1), JobStatus::bad_record);  // 296 entries in a u8 palette
+  EXPECT_EQ(status_with(width + 2, 1), JobStatus::bad_record);  // reserved byte
+}
+
 // Random grids of every kind — decimals of 0 to 12 places, arbitrary doubles, constants,
 // -0.0, values past i32 — come back bit for bit, whatever coding the writer picked.
 TEST(Job, RandomGridsRoundTripBitForBit) {
@@ -307,7 +367,7 @@ TEST(Job, RandomGridsRoundTripBitForBit) {
   std::uniform_int_distribution<int> kind(0, 5), places(0, 12), side(1, 9);
   std::uniform_int_distribution<std::int64_t> mantissa(-3000000000LL, 3000000000LL);
   std::uniform_real_distribution<double> real(-5, 5);
-  std::size_t coded[3] = {0, 0, 0};
+  std::size_t coded[5] = {0, 0, 0, 0, 0};
   for (int trial = 0; trial < 300; ++trial) {
     HatchingShape s = test::square_shape(20, side(rng), 1.0, 0.3, 30);
     int p = 0;  // decimal places of this grid (as a scene file's numbers would have)
@@ -347,7 +407,7 @@ TEST(Job, RandomGridsRoundTripBitForBit) {
     scene.shapes = {s};
     const std::vector<std::uint8_t> bytes = pack_job(scene, {});
     const std::uint8_t c = bytes[kJobHeaderBytes + kJobRecordHeaderBytes + 8];
-    ASSERT_LE(c, 2);
+    ASSERT_LE(c, 4);
     ++coded[c];
     Aligned job(bytes);
     JobHeader h;
@@ -358,8 +418,10 @@ TEST(Job, RandomGridsRoundTripBitForBit) {
     SCOPED_TRACE(trial);
     expect_same_grids(v, s);
   }
-  for (std::size_t n : coded)
-    EXPECT_GT(n, 20u) << "every coding drawn: " << coded[0] << " " << coded[1] << " " << coded[2];
+  for (int c = 0; c < 3; ++c)
+    EXPECT_GT(coded[c], 20u) << "f64, uniform, dec32: " << coded[0] << " " << coded[1] << " "
+                             << coded[2];
+  EXPECT_GT(coded[3], 0u) << "palette8 (a mixed grid of two values)";
 }
 
 TEST(Job, UnknownGridCodingsAreRefused) {
@@ -376,7 +438,8 @@ TEST(Job, UnknownGridCodingsAreRefused) {
   };
   ASSERT_EQ(clean[width], std::uint8_t(GridCoding::dec32));
   EXPECT_EQ(status_with(width + 1, 4), JobStatus::ok);
-  EXPECT_EQ(status_with(width, 3), JobStatus::bad_record);       // no such coding
+  EXPECT_EQ(status_with(width, 5), JobStatus::bad_record);       // no such coding
+  EXPECT_EQ(status_with(width, 3), JobStatus::bad_record);       // a palette of 0 entries
   EXPECT_EQ(status_with(width + 1, 10), JobStatus::bad_record);  // more than 9 decimals
   EXPECT_EQ(status_with(width + 5, 1), JobStatus::bad_record);   // reserved byte
   EXPECT_NE(status_with(width, 0), JobStatus::ok);               // f64 would need twice the bytes

@@ -59,9 +59,10 @@ endforeach()
 burin_fw_test(ram-budget-square-50mm ram-budget
   ${PROJECT_SOURCE_DIR}/tests/data/firmware/square-50mm.json 262144)
 # Any 50 x 50 mm shape at spacing 1.5 mm in 128 KiB with the sizes the job carries (fields as
-# decimals; see docs/firmware.md for the shapes that do not fit), and the default scene in 256.
+# decimals or computed by ops), and the default scene in 256.
 burin_fw_test(ram-budget-50mm-shapes ram-family 131072 disc-vortex-barrier
-  annulus-vortex-spokes square-saddle-gradient star-zigzag square-45)
+  annulus-vortex-spokes square-saddle-gradient star-zigzag square-45 disc-source-barriers
+  disc-ops-vortex)
 burin_fw_test(ram-budget-default ram-budget ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
   262144)
 burin_fw_test(heap-trap heap-trap ${PROJECT_SOURCE_DIR}/configs/scenes/fig02-mask.json)

@@ -7,7 +7,7 @@ Each is one shape on a 50 x 50 grid (the paper's default for a shape that fills 
 spacing 1.5 mm where it is smallest, fields as a scene file types them (decimals) and barriers
 of every kind: the issue's disc with a vortex field and a barrier, a source field that packs
 marks towards its centre, a saddle, an annulus cut by spokes, a star with a zigzag barrier, a
-square at 45 degrees, and fields computed by the recipe's ops (doubles in the job).
+square at 45 degrees, and fields computed by the recipe's ops (palettes of doubles in the job).
 """
 import json
 import math
@@ -104,7 +104,7 @@ SHAPES = {
         "star-zigzag", [star(25, 25, 25, 14)], width=0.5, spacing=1.5, direction=30,
         barriers=[[[2 + 4.6 * i, 20 + (6 if i % 2 else 0)] for i in range(11)]]),
     "square-45": shape("square-45", [square()], width=0.4, spacing=1.5, direction=45),
-    # Fields the recipe computes: doubles in the job (f64 coding), not decimals.
+    # Fields the recipe computes: no decimals, but few distinct doubles (palette codings).
     "disc-ops-vortex": shape(
         "disc-ops-vortex", [circle(25, 25, 25)], width=0.4, spacing=1.5, direction=0,
         ops=[{"op": "fill", "field": "direction", "kind": "radial", "mode": "vortex",

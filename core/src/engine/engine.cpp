@@ -132,13 +132,13 @@ void Engine::carve(Carver& carver) {
   secondary_per_cell_ = barriers ? carver.take<std::uint8_t>(plan_.cells) : nullptr;
   barrier_segments_ = carver.take<Segment>(plan_.barrier_segments);
   // Without barriers the collider grid is never asked (barriers() is null): no bins at all.
-  if (barriers) barrier_grid_.carve(carver, plan_.barrier_entries);
+  if (barriers) barrier_grid_.carve(carver, plan_.barrier_entries, plan_.barrier_segments);
   // Only shapes with barriers of their own kinds carve these: the paper's keep their layout.
   if (plan_.tapers) barrier_tapers_ = carver.take<double>(plan_.barrier_segments);
   if (plan_.field_segments > 0) {
     field_segments_ = carver.take<Segment>(plan_.field_segments);
     field_bits_ = carver.take<std::uint8_t>(plan_.field_segments);
-    field_grid_.carve(carver, plan_.field_entries);
+    field_grid_.carve(carver, plan_.field_entries, plan_.field_segments);
   }
   mask_.carve(carver, shape_, capped(mask_.entries_bound(shape_), options_.sizes.mask_entries));
   occupancy_.carve(carver, plan_.point_capacity, plan_.run_capacity);

@@ -26,15 +26,15 @@ void FieldSampler::init(const ShapeView& shape, const std::uint8_t* dead,
   width_ = shape.width;
   spacing_ = shape.spacing;
   dir_ = shape.direction;
-  auto plain = [](const GridValues& g) { return g.dec == nullptr && g.stride == 1; };
+  auto plain = [](const GridValues& g) { return g.doubles() && g.stride == 1; };
   width_f64_ = plain(width_) ? width_.f64 : nullptr;
   spacing_f64_ = plain(spacing_) ? spacing_.f64 : nullptr;
   const TensorValues& t = dir_;
-  const bool interleaved = t.xx.dec == nullptr && t.xy.dec == nullptr && t.yy.dec == nullptr &&
-                           t.xx.stride == 3 && t.xy.stride == 3 && t.yy.stride == 3 &&
-                           t.xy.f64 == t.xx.f64 + 1 && t.yy.f64 == t.xx.f64 + 2;
+  const bool interleaved = t.xx.doubles() && t.xy.doubles() && t.yy.doubles() && t.xx.stride == 3 &&
+                           t.xy.stride == 3 && t.yy.stride == 3 && t.xy.f64 == t.xx.f64 + 1 &&
+                           t.yy.f64 == t.xx.f64 + 2;
   tensors_ = interleaved ? reinterpret_cast<const Tensor*>(t.xx.f64) : nullptr;
-  auto once = [](const GridValues& g) { return g.dec == nullptr && g.stride == 0; };
+  auto once = [](const GridValues& g) { return g.doubles() && g.stride == 0; };
   uniform_dir_ = once(t.xx) && once(t.xy) && once(t.yy);
   dead_ = dead;
   barriers_ = barriers != nullptr && !barriers->empty() ? barriers : nullptr;

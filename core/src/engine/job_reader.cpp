@@ -91,12 +91,15 @@ constexpr double kPow10[kJobMaxDecimals + 1] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6,
 Parse parse_grid(const std::uint8_t* p, std::uint64_t room, std::uint64_t cells, GridValues& g,
                  std::uint64_t& size) {
   if (room < kJobGridHeaderBytes) return Parse::bad_record;
-  for (std::size_t i = 2; i < kJobGridHeaderBytes; ++i)
+  const auto coding = static_cast<GridCoding>(p[0]);
+  const bool palette = coding == GridCoding::palette8 || coding == GridCoding::palette16;
+  // Bytes 4..7 are the palette's entry count in the palette codings, zero in the others.
+  for (std::size_t i = 2; i < (palette ? 4 : kJobGridHeaderBytes); ++i)
     if (p[i] != 0) return Parse::bad_record;
   const std::uint8_t* values = p + kJobGridHeaderBytes;
   g = GridValues{};
   g.count = std::size_t(cells);
-  switch (static_cast<GridCoding>(p[0])) {
+  switch (coding) {
     case GridCoding::f64:
       size = kJobGridHeaderBytes + 8 * cells;
       if (p[1] != 0 || size > room) return Parse::bad_record;
@@ -116,6 +119,29 @@ Parse parse_grid(const std::uint8_t* p, std::uint64_t room, std::uint64_t cells,
       g.dec = reinterpret_cast<const std::int32_t*>(values);
       g.divisor = kPow10[p[1]];
       return Parse::ok;
+    case GridCoding::palette8:
+    case GridCoding::palette16: {
+      const bool wide = coding == GridCoding::palette16;
+      const std::uint64_t n = u32_at(p + 4);
+      const std::uint64_t index_bytes = (wide ? 2 : 1) * cells;
+      size = kJobGridHeaderBytes + 8 * n + pad8(index_bytes);
+      if (p[1] != 0 || n == 0 || n > (wide ? kJobPalette16Max : kJobPalette8Max) || size > room)
+        return Parse::bad_record;
+      if (!all_finite(values, n)) return Parse::bad_value;
+      const std::uint8_t* index = values + 8 * n;
+      // Every index within the palette, so that sampling never reads past it.
+      for (std::uint64_t i = 0; i < cells; ++i) {
+        const std::uint32_t k =
+            wide ? std::uint32_t(index[2 * i] | index[2 * i + 1] << 8) : index[i];
+        if (k >= n) return Parse::bad_record;
+      }
+      g.palette = reinterpret_cast<const double*>(values);
+      if (wide)
+        g.index16 = reinterpret_cast<const std::uint16_t*>(index);
+      else
+        g.index8 = index;
+      return Parse::ok;
+    }
   }
   return Parse::bad_record;
 }

@@ -74,7 +74,7 @@ std::size_t MaskTest::band_entries(const ShapeView& shape) const {
 void MaskTest::carve(Carver& carver, const ShapeView& shape, std::size_t entry_capacity) {
   edge_count_ = edge_count(shape);
   edges_ = carver.take<Segment>(edge_count_);
-  grid_.carve(carver, entry_capacity);
+  grid_.carve(carver, entry_capacity, edge_count_);
   band_start_ = carver.take<std::uint32_t>(std::size_t(rows_) + 1);
   band_items_ = carver.take<std::uint32_t>(band_entries(shape));
 }

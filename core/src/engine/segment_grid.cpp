@@ -32,14 +32,35 @@ std::size_t SegmentGrid::entries_bound(Vec2 a, Vec2 b) const {
   return cells * 9;
 }
 
-void SegmentGrid::carve(Carver& carver, std::size_t entry_capacity) {
+void SegmentGrid::carve(Carver& carver, std::size_t entry_capacity, std::size_t segment_capacity) {
   const std::size_t cells = std::size_t(cols_) * std::size_t(rows_);
-  start_ = carver.take<std::uint32_t>(cells + 1);
-  items_ = carver.take<std::uint32_t>(entry_capacity);
+  constexpr std::size_t kNarrow = 0xffff;  // the largest offset or id 16 bits hold
+  narrow_ = entry_capacity <= kNarrow && segment_capacity <= kNarrow + 1;
+  start16_ = items16_ = nullptr;
+  start32_ = items32_ = nullptr;
+  if (narrow_) {
+    start16_ = carver.take<std::uint16_t>(cells + 1);
+    items16_ = carver.take<std::uint16_t>(entry_capacity);
+  } else {
+    start32_ = carver.take<std::uint32_t>(cells + 1);
+    items32_ = carver.take<std::uint32_t>(entry_capacity);
+  }
   entry_capacity_ = entry_capacity;
 }
 
 bool SegmentGrid::build(const Segment* segments, std::size_t count) {
+  if (narrow_ && count > 0x10000) {  // more segments than were carved for: ids would not fit
+    segments_ = segments;
+    count_ = entries_ = 0;
+    for (std::size_t i = 0; i <= std::size_t(cols_) * std::size_t(rows_); ++i) start16_[i] = 0;
+    return false;
+  }
+  return narrow_ ? fill(start16_, items16_, segments, count)
+                 : fill(start32_, items32_, segments, count);
+}
+
+template <class Index>
+bool SegmentGrid::fill(Index* start_, Index* items_, const Segment* segments, std::size_t count) {
   segments_ = segments;
   count_ = 0;
   entries_ = 0;
@@ -71,20 +92,24 @@ bool SegmentGrid::build(const Segment* segments, std::size_t count) {
       pr[0] = r;
     });
   };
+  // Counting stops at the capacity, so that no count (nor any offset) outgrows Index.
+  std::size_t total = 0;
   for (std::uint32_t s = 0; s < count; ++s)
-    each_bin(segments[s], [&](std::size_t bin) { ++start_[bin + 1]; });
-  for (std::size_t i = 0; i < cells; ++i) start_[i + 1] += start_[i];
-  if (start_[cells] > entry_capacity_) {
+    each_bin(segments[s], [&](std::size_t bin) {
+      if (++total <= entry_capacity_) ++start_[bin + 1];
+    });
+  if (total > entry_capacity_) {
     for (std::size_t i = 0; i <= cells; ++i) start_[i] = 0;
     return false;
   }
+  for (std::size_t i = 0; i < cells; ++i) start_[i + 1] = Index(start_[i + 1] + start_[i]);
   count_ = count;
   entries_ = start_[cells];
   // Fill, with start_ shifted by one as cursors.
   for (std::size_t i = cells; i > 0; --i) start_[i] = start_[i - 1];
   start_[0] = 0;
   for (std::uint32_t s = 0; s < count; ++s)
-    each_bin(segments[s], [&](std::size_t bin) { items_[start_[bin + 1]++] = s; });
+    each_bin(segments[s], [&](std::size_t bin) { items_[start_[bin + 1]++] = Index(s); });
   return true;
 }
 

@@ -41,10 +41,11 @@ class SegmentGrid {
   void set_geometry(double x0, double y0, double cw, double ch, int cols, int rows);
   // Bin entries segment a-b can add at most (9 per DDA cell), computed without memory.
   std::size_t entries_bound(Vec2 a, Vec2 b) const;
-  // Carves start offsets and entries; then build() fills them. False (the grid left empty)
-  // when the segments need more entries than were carved: a capacity below entries_bound()
-  // that a measured size gave.
-  void carve(Carver& carver, std::size_t entry_capacity);
+  // Carves start offsets and entries for up to `segment_capacity` segments; then build() fills
+  // them. False (the grid left empty) when the segments need more entries than were carved: a
+  // capacity below entries_bound() that a measured size gave. Offsets and segment ids take 16
+  // bits when every value they can hold fits (docs/firmware.md, "RAM budget"), else 32.
+  void carve(Carver& carver, std::size_t entry_capacity, std::size_t segment_capacity);
   bool build(const Segment* segments, std::size_t count);
   std::size_t entries() const { return entries_; }  // filled by build()
 
@@ -57,15 +58,15 @@ class SegmentGrid {
   bool empty() const { return count_ == 0; }
   bool bin_empty(int c, int r) const {
     const std::size_t i = std::size_t(r) * std::size_t(cols_) + std::size_t(c);
-    return start_[i] == start_[i + 1];
+    return start_at(i) == start_at(i + 1);
   }
   const Segment& segment(std::uint32_t i) const { return segments_[i]; }
   // Visits the segment ids of bin (c, r).
   template <class F>
   bool for_bin(int c, int r, F&& f) const {
     const std::size_t i = std::size_t(r) * std::size_t(cols_) + std::size_t(c);
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
-      if (f(items_[k])) return true;
+    for (std::uint32_t k = start_at(i), end = start_at(i + 1); k < end; ++k)
+      if (f(item_at(k))) return true;
     return false;
   }
 
@@ -133,8 +134,15 @@ class SegmentGrid {
   int cols_ = 0, rows_ = 0;
   const Segment* segments_ = nullptr;
   std::size_t count_ = 0;
-  std::uint32_t* start_ = nullptr;  // cols*rows + 1 offsets into items_
-  std::uint32_t* items_ = nullptr;
+  template <class Index>
+  bool fill(Index* start, Index* items, const Segment* segments, std::size_t count);
+  std::uint32_t start_at(std::size_t i) const { return narrow_ ? start16_[i] : start32_[i]; }
+  std::uint32_t item_at(std::size_t k) const { return narrow_ ? items16_[k] : items32_[k]; }
+
+  // cols*rows + 1 offsets into the items, and the items: 16-bit when narrow_, else 32-bit.
+  bool narrow_ = false;
+  std::uint16_t *start16_ = nullptr, *items16_ = nullptr;
+  std::uint32_t *start32_ = nullptr, *items32_ = nullptr;
   std::size_t entry_capacity_ = 0, entries_ = 0;
 };
 

@@ -18,9 +18,11 @@
 //    28 u32 barrier curves  32 u32 barrier points  36 u32 barrier roles (0, or = curves)
 //    40 f64 bbox x0 y0 x1 y1 (mm)  72 f64 step (mm)  80 name
 //    then five grids, width, spacing (mm), tensor xx, xy, yy, each an 8-byte grid header
-//      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2..7 zero
+//      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2..3 zero
+//      4 u32 palette entries n (palette8 / palette16 only, else zero)
 //    and its values: f64[cells], or one f64 (uniform), or i32[cells] padded to 8 (dec32:
-//    value = m / 10^k, correctly rounded; the writer picks it only where that is exact);
+//    value = m / 10^k, correctly rounded; the writer picks it only where that is exact), or
+//    f64 palette[n] then u8 / u16 index[cells] padded to 8 (value = palette[index]);
 //    then, as header byte 22 says, choppiness and opacity grids in the same codings (a shape
 //    without one holds it uniform at 0 / 1, which hatches as none); a writer sets the byte
 //    only when a shape has one, so other jobs keep their bytes;
@@ -72,7 +74,13 @@ enum class GridCoding : std::uint8_t {
   f64 = 0,      // one double per cell
   uniform = 1,  // one double for the whole grid
   dec32 = 2,    // one i32 m per cell and a decimal count k: value m / 10^k
+  // The grid's distinct doubles once, and per cell an index into them (computed fields that
+  // are no decimals but repeat values: a linear fill, a symmetric radial one).
+  palette8 = 3,   // n <= 256 entries, one u8 index per cell
+  palette16 = 4,  // n <= 65536 entries, one u16 index per cell
 };
+constexpr std::uint32_t kJobPalette8Max = 256;
+constexpr std::uint32_t kJobPalette16Max = 65536;
 constexpr std::size_t kJobGridCount = 5;  // width, spacing, tensor xx, xy, yy
 // Bits of header byte 22: the extra grids every record holds after the five.
 constexpr std::uint8_t kJobGridChoppiness = 1;

@@ -42,18 +42,26 @@ struct PolylineList {
 
 // One grid's values (cols * rows, row-major from the top row) in the form they are stored, each
 // exact: doubles (a stride of 3 views one channel of interleaved tensors, a stride of 0 is a
-// uniform grid stored once), or decimal integers m / 10^k, the quotient correctly rounded as a
-// parser rounds "m e-k" — the job format's compact codings (burin/core/job.hpp).
+// uniform grid stored once), decimal integers m / 10^k, the quotient correctly rounded as a
+// parser rounds "m e-k", or indices into a palette of the grid's distinct doubles — the job
+// format's compact codings (burin/core/job.hpp).
 struct GridValues {
   const double* f64 = nullptr;  // value i is f64[i * stride] ...
   std::size_t stride = 1;
   const std::int32_t* dec = nullptr;  // ... or, when set, dec[i] / divisor
   double divisor = 1;                 // 10^k, k in 0 .. 9
+  const double* palette = nullptr;    // ... or, when set, palette[index8 or index16[i]]
+  const std::uint8_t* index8 = nullptr;
+  const std::uint16_t* index16 = nullptr;
   std::size_t count = 0;
 
   std::size_t size() const { return count; }
+  // Plain doubles, read by pointer (f64 and uniform codings).
+  bool doubles() const { return dec == nullptr && palette == nullptr; }
   double operator[](std::size_t i) const {
-    return dec != nullptr ? static_cast<double>(dec[i]) / divisor : f64[i * stride];
+    if (dec != nullptr) return static_cast<double>(dec[i]) / divisor;
+    if (palette != nullptr) return palette[index8 != nullptr ? index8[i] : index16[i]];
+    return f64[i * stride];
   }
 };
 
