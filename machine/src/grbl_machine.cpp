@@ -153,9 +153,11 @@ class GrblMachine final : public MachineDialect {
     LineMeaning out;
     out.known = true;
     bool has_x = false, has_y = false, dwell = false;
-    Vec2 to = state.at;
+    double x = 0, y = 0;  // as written: the modes of the whole line apply (GRBL's modal groups)
+    // A jog moves without being G-code; the reader does not follow one.
+    if (text.starts_with("$J=")) out.path_lost = true;
     for (const Word& w : words_of(text)) {
-      const bool whole = w.value == std::floor(w.value);
+      const bool whole = w.value == std::floor(w.value) && std::abs(w.value) < 1e6;
       const int code = whole ? static_cast<int>(w.value) : -1;
       switch (w.letter) {
         case 'G':
@@ -164,6 +166,15 @@ class GrblMachine final : public MachineDialect {
             state.rapid = code == 0, state.motion_known = true;
           }
           if (code == 4) dwell = out.synchronises = true;
+          if (code == 20 || code == 21) state.mm_per_unit = code == 20 ? 25.4 : 1;
+          if (code == 90 || code == 91) state.relative = code == 91;
+          {
+            // Arcs, homing (G28/G30 and .1), probing (G38.x), machine coordinates (G53),
+            // coordinate offsets (G10, G92 and .x): positions the reader does not follow.
+            const double major = std::floor(w.value + 1e-9);
+            for (const double lost : {2.0, 3.0, 10.0, 28.0, 30.0, 38.0, 53.0, 92.0})
+              out.path_lost = out.path_lost || major == lost;
+          }
           break;
         case 'M':
           // A program pause is where the operator may change pens (which one is not said).
@@ -186,10 +197,10 @@ class GrblMachine final : public MachineDialect {
           out.feed = w.value;
           break;
         case 'X':
-          to.x = w.value, has_x = true;
+          x = w.value, has_x = true;
           break;
         case 'Y':
-          to.y = w.value, has_y = true;
+          y = w.value, has_y = true;
           break;
         case 'Z':
           out.has_z = true, out.z = w.value;
@@ -199,9 +210,16 @@ class GrblMachine final : public MachineDialect {
       }
     }
     if (has_x || has_y) {
+      Vec2 to = state.at;
+      const double u = state.mm_per_unit;
+      if (has_x) to.x = state.relative ? to.x + x * u : x * u;
+      if (has_y) to.y = state.relative ? to.y + y * u : y * u;
+      state.x_known = state.x_known || (has_x && !state.relative);
+      state.y_known = state.y_known || (has_y && !state.relative);
       out.moves.push_back(to);
       state.at = to, state.at_known = true;
     }
+    out.target_known = state.x_known && state.y_known;
     if ((has_x || has_y || out.has_z) && out.motion == Motion::none && state.motion_known)
       out.motion = state.rapid ? Motion::rapid : Motion::linear;
     if (out.has_z && m.pen_lift == PenLift::z_axis)

@@ -142,19 +142,24 @@ class GrblSession : detail::SessionBase {
   // --- streaming ------------------------------------------------------------------------
   // What each line does comes with it (a bare line is read once, by the protocol reader).
   void build_queue() {
-    for (const std::string& p : opt_.preamble) {
-      const machine::LineMeaning k = read_bare(p);
-      queue_.push_back({p, -1, k.synchronises, k.dwell_seconds});
-      watch_.add(p);
-    }
+    // One reader state through the preamble and the job, as the device reads them.
     machine::ReadState state;
+    for (const std::string& p : opt_.preamble) {
+      const machine::LineMeaning k =
+          machine::machine_dialect(machine::Dialect::grbl).read_line(p, reader_profile(), state);
+      queue_.push_back({p, -1, k.synchronises, k.dwell_seconds});
+      watch_.add(k);
+    }
     for (std::size_t i = opt_.first_line; i < lines_.size(); ++i) {
       const machine::LineMeaning k = machine::meaning_of(lines_[i], reader_profile(), state);
       queue_.push_back({lines_[i].text, static_cast<long>(i), k.synchronises, k.dwell_seconds});
-      watch_.add(lines_[i].text);
+      watch_.add(k);
     }
-    queue_.push_back({"G4 P0", -1, true, 0});  // final sync: its ok means everything was drawn
-    watch_.add("G4 P0");
+    // Final sync: its ok means everything was drawn.
+    machine::LineMeaning sync;
+    sync.known = sync.synchronises = true;
+    queue_.push_back({"G4 P0", -1, true, 0});
+    watch_.add(sync);
   }
 
   void stream() {

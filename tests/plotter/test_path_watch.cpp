@@ -1,17 +1,25 @@
 // PathWatch: the path a G-code job commands, line by line, as the GRBL streamer checks status
-// positions against it.
+// positions against it. Bare lines get their meaning from the one GRBL reader, as the streamer
+// gives them; lines a writer made carry their own.
 #include "burin/plotter/path_watch.hpp"
 
 #include <gtest/gtest.h>
+
+#include "burin/machine/dialect.hpp"
+#include "burin/machine/profile.hpp"
 
 namespace {
 
 using burin::Vec2;
 using burin::plotter::PathWatch;
+namespace bm = burin::machine;
 
 PathWatch watch(std::initializer_list<const char*> lines) {
+  const bm::MachineProfile profile;
+  bm::ReadState state;
   PathWatch w;
-  for (const char* l : lines) w.add(l);
+  for (const char* l : lines)
+    w.add(bm::machine_dialect(bm::Dialect::grbl).read_line(l, profile, state));
   return w;
 }
 
@@ -54,6 +62,25 @@ TEST(PathWatch, WhatItDoesNotFollowMakesThePathUnknownNeverWrong) {
   const PathWatch c = watch({"G90 G1 X10 Y10", "(X99 Y99) ; X77", "X", "X20"});
   EXPECT_NEAR(c.distance({10, 10}, 1, 2), 0, 1e-12);
   EXPECT_NEAR(c.distance({15, 10}, 3, 3), 0, 1e-12);
+}
+
+// The watch reads meanings, never text: a writer's line is followed by what the writer said it
+// does, whatever its text holds.
+TEST(PathWatch, FollowsTheWritersMeaningNotTheText) {
+  PathWatch w;
+  for (Vec2 p : {Vec2{10, 10}, Vec2{50, 10}}) {
+    bm::LineMeaning m;
+    m.known = true;
+    m.motion = bm::Motion::linear;
+    m.moves = {p};
+    w.add(m);
+  }
+  EXPECT_NEAR(w.distance({30, 10}, 1, 1), 0, 1e-12);
+  EXPECT_NEAR(w.distance({30, 14}, 1, 1), 4, 1e-12);
+  bm::LineMeaning lost;
+  lost.known = lost.path_lost = true;
+  w.add(lost);
+  EXPECT_LT(w.distance({30, 10}, 1, 2), 0);
 }
 
 }  // namespace

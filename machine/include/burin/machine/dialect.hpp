@@ -31,11 +31,14 @@ class ProfileReader;
 
 // What a protocol reader carries from line to line (MachineDialect::read_line).
 struct ReadState {
-  Vec2 at;                    // machine units, last commanded XY
-  bool at_known = false;      // an XY position has been commanded
-  bool rapid = false;         // G-code: G0 is modal
-  bool motion_known = false;  // G-code: a G0 / G1 has been seen
-  int pen = 0;                // pen in the holder, 0 = unknown / none
+  Vec2 at;                                // machine units, last commanded XY
+  bool at_known = false;                  // an XY position has been commanded
+  bool rapid = false;                     // G-code: G0 is modal
+  bool motion_known = false;              // G-code: a G0 / G1 has been seen
+  int pen = 0;                            // pen in the holder, 0 = unknown / none
+  bool x_known = false, y_known = false;  // G-code: each axis set absolutely since the start
+  bool relative = false;                  // G-code: G91 in force
+  double mm_per_unit = 1;                 // G-code: 25.4 under G20
 };
 
 // Axis-aligned box in machine units.

@@ -39,6 +39,13 @@ struct LineMeaning {
   bool synchronises = false;  // the device executes everything before it before acknowledging
   double dwell_seconds = 0;   // the line waits this long with nothing moving
   bool pause = false;         // the program stops until the operator resumes (M0: pen change)
+  // G-code read from text: the line moves or redefines coordinates in a way the reader does not
+  // follow (an arc, homing, probing, machine or offset coordinates, a jog), so no position after
+  // it is known. The writers never emit such a line.
+  bool path_lost = false;
+  // False while a target's X or Y is not known: bare G-code before its first absolute X and Y,
+  // or a relative move from there. The writers' lines always know theirs.
+  bool target_known = true;
 };
 
 struct OutputLine {

@@ -5,16 +5,18 @@
 // evidence: a position farther than a tolerance from every segment the device may be executing
 // (lines acknowledged but not finished, plus those in flight) is not on the job's path.
 //
-// Understood: G0/G1 with X/Y (modal, as the writers emit them), G90/G91, G20/G21, and every
-// line that does not move (M3/M5, G4, F, S, comments). Anything else that moves or redefines
-// coordinates (arcs, G28/G30, G53, G92, G10, $J= jogs) makes the path unknown from that line
-// on: no check is made over an unknown segment, so the watch can miss, never cry wolf.
+// It follows each line's meaning (machine::LineMeaning: the writer's own, or for bare text the
+// one GRBL reader's, which follows G0/G1, G90/G91 and G20/G21): its XY targets in machine mm.
+// A line whose path the reader does not follow (path_lost: arcs, G28/G30, G53, G92, G10, $J=
+// jogs) makes the path unknown from that line on, and a target not yet known (target_known)
+// leaves its segment unknown: no check is made over an unknown segment, so the watch can miss,
+// never cry wolf.
 #pragma once
 #include <cstddef>
-#include <string>
 #include <vector>
 
 #include "burin/base/geometry.hpp"
+#include "burin/machine/output_line.hpp"
 
 namespace burin::plotter {
 
@@ -24,7 +26,7 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b);
 class PathWatch {
  public:
   // Appends the next line in send order (index = number of lines added before it).
-  void add(const std::string& line);
+  void add(const machine::LineMeaning& line);
   std::size_t size() const { return segments_.size(); }
   // True if line i moves the pen in XY, or may (its path is unknown): GRBL plans a block for
   // it. Lines that do not move (M3, G4, a move to where the pen is) take no planner block.
@@ -43,9 +45,7 @@ class PathWatch {
   };
   std::vector<Segment> segments_;
   Vec2 pos_{};
-  bool x_known_ = false, y_known_ = false, lost_ = false;
-  bool relative_ = false;
-  double unit_ = 1;  // mm per G-code unit (G20: 25.4)
+  bool pos_known_ = false, lost_ = false;
 };
 
 }  // namespace burin::plotter
