@@ -242,6 +242,7 @@ void add_op_command(CLI::App& shape_app, const OpSpec& spec) {
     const std::string flag = ops::field_flag(f);
     if (flag.empty()) continue;  // set in the scene file only
     std::string help = f.help;
+    if (ops::has_number_default(f)) help += " (default " + ops::field_default_text(f) + ")";
     if (f.kind == FieldKind::points || f.kind == FieldKind::points_list)
       help += " (" + std::string(kPointsHelp) + ")";
     CLI::Option* opt = sub->add_option(flag, o->values[i], help);

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "burin/core/barrier_role.hpp"
+#include "burin/core/tone.hpp"
+#include "burin/core/tone_target.hpp"
 #include "ops_handlers.hpp"
 #include "ops_reader.hpp"
 #include "scene_json_detail.hpp"
@@ -14,6 +17,10 @@ namespace {
 
 using K = FieldKind;
 constexpr double kMinSpacing = ops::kMinSpacing;
+// The tone op's constant defaults are the tone library's own (tone.hpp, tone_target.hpp):
+// one home for them, which the registry reads rather than restates.
+const tone::Settings kTone{};
+const ToneOptions kToneOptions{};
 
 std::vector<OpSpec> make_registry() {
   return {
@@ -28,11 +35,13 @@ std::vector<OpSpec> make_registry() {
         {.key = "spacing",
          .kind = K::number,
          .lo = kMinSpacing,
-         .fallback = "the shape's spacing, else 2",
+         .number_default = 2,
+         .fallback = "the shape's spacing, else {}",
          .help = "uniform spacing, mm"},
         {.key = "width",
          .kind = K::number,
-         .fallback = "the shape's width, else 0.5",
+         .number_default = 0.5,
+         .fallback = "the shape's width, else {}",
          .help = "width of both strokes, mm"},
         {.key = "widths",
          .kind = K::pair,
@@ -53,11 +62,13 @@ std::vector<OpSpec> make_registry() {
         {.key = "spacing",
          .kind = K::number,
          .lo = kMinSpacing,
-         .fallback = "the shape's spacing, else 2",
+         .number_default = 2,
+         .fallback = "the shape's spacing, else {}",
          .help = "uniform spacing, mm"},
         {.key = "width",
          .kind = K::number,
-         .fallback = "the shape's width, else 0.5",
+         .number_default = 0.5,
+         .fallback = "the shape's width, else {}",
          .help = "uniform width, mm"},
         {.key = "cell",
          .kind = K::number,
@@ -104,13 +115,13 @@ std::vector<OpSpec> make_registry() {
         {.key = "alpha",
          .kind = K::number,
          .hi = 1,
-         .fallback = "1",
-         .help = "simple fill alpha in [0, 1] (default 1)"},
+         .number_default = 1,
+         .help = "simple fill alpha in [0, 1]"},
         {.key = "alphas",
          .kind = K::pair,
          .hi = 1,
-         .fallback = "[1, 1]",
-         .help = "gradient alphas \"a,b\" (default 1,1)"},
+         .number_default = 1,
+         .help = "gradient alphas \"a,b\""},
         {.key = "start",
          .kind = K::point,
          .fallback = "direction fills: the stroke's start",
@@ -198,8 +209,8 @@ std::vector<OpSpec> make_registry() {
         {.key = "alpha",
          .kind = K::number,
          .hi = 1,
-         .fallback = "1",
-         .help = "overall alpha in [0, 1] (default 1)"},
+         .number_default = 1,
+         .help = "overall alpha in [0, 1]"},
         {.key = "width",
          .kind = K::number,
          .fallback = "width blends: this or widths",
@@ -269,12 +280,12 @@ std::vector<OpSpec> make_registry() {
          .kind = K::number,
          .lo = 0.01,
          .hi = 20,
-         .fallback = "0.3",
-         .help = "pen nib width, mm (default 0.3)"},
+         .number_default = kTone.pen.nib,
+         .help = "pen nib width, mm"},
         {.key = "passes",
          .kind = K::integer,
          .hi = 64,
-         .fallback = "0",
+         .number_default = double(kTone.pen.passes),
          .help = "planner passes, 0 = auto"},
         {.key = "width",
          .kind = K::number,
@@ -303,13 +314,13 @@ std::vector<OpSpec> make_registry() {
          .kind = K::integer,
          .lo = 1,
          .hi = 8,
-         .fallback = "4",
-         .help = "most crosshatch layers, 1..8 (default 4)"},
+         .number_default = double(kTone.max_layers),
+         .help = "most crosshatch layers"},
         {.key = "layer_switch",
          .kind = K::number,
          .lo = 0.05,
          .hi = 1,
-         .fallback = "0.35",
+         .number_default = kTone.layer_switch,
          .help = "per-layer coverage above which one more layer comes in",
          .flag = ""},
         {.key = "cell",
@@ -325,12 +336,12 @@ std::vector<OpSpec> make_registry() {
         {.key = "sigma",
          .kind = K::number,
          .hi = 1000,
-         .fallback = "2",
-         .help = "edge-flow smoothing, mm (default 2)"},
+         .number_default = kToneOptions.direction_sigma,
+         .help = "edge-flow smoothing, mm"},
         {.key = "refine",
          .kind = K::integer,
          .hi = 4,
-         .fallback = "2",
+         .number_default = double(kToneOptions.refine),
          .help = "refinement rounds of the coverage against the target",
          .flag = ""}},
        "burin shape tone s.json --image photo.jpg --cell 1 --direction image",
@@ -351,7 +362,8 @@ std::vector<OpSpec> make_registry() {
         {.key = "taper",
          .kind = K::number,
          .hi = scene_json::kMaxTaper,
-         .fallback = "0; only a stopping barrier tapers",
+         .number_default = BarrierRole{}.taper,
+         .fallback = "{}; only a stopping barrier tapers",
          .help = "marks ending on it taper over this length, mm"}},
        "burin shape barrier s.json --curve \"50,0 50,100\" --splits width",
        barrier_op},
@@ -435,6 +447,19 @@ std::string field_flag(const FieldSpec& f) {
   return flag;
 }
 
+bool has_number_default(const FieldSpec& f) {
+  return !std::isnan(f.number_default);
+}
+
+std::string field_default_text(const FieldSpec& f) {
+  const std::string text = f.fallback;
+  if (!has_number_default(f)) return text;
+  const std::string n = format(f.number_default);
+  if (text.empty()) return f.kind == K::pair ? "[" + n + ", " + n + "]" : n;
+  const std::size_t at = text.find("{}");
+  return at == std::string::npos ? text : text.substr(0, at) + n + text.substr(at + 2);
+}
+
 std::string field_kind_text(const FieldSpec& f) {
   switch (f.kind) {
     case K::number:
@@ -481,7 +506,7 @@ std::string op_fields_markdown() {
     for (const FieldSpec& f : op.fields) {
       const std::string flag = field_flag(f);
       out += "| `" + std::string(f.key) + "` | " + cell(field_kind_text(f)) + " | " +
-             (f.required ? "yes" : "") + " | " + cell(f.fallback) + " | " +
+             (f.required ? "yes" : "") + " | " + cell(field_default_text(f)) + " | " +
              (flag.empty() ? "—" : "`" + flag + "`") + " | " + cell(f.help) + " |\n";
     }
     out += "\nExample: `" + std::string(op.example) + "`\n";

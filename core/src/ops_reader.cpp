@@ -157,7 +157,15 @@ void OpReader::allow_only() const {
 
 double OpReader::number(const char* key) const {
   const FieldSpec& f = field(key);
+  if (!has(key) && has_number_default(f)) return f.number_default;
   return number(key, f.lo, f.hi);
+}
+
+double OpReader::number_default(const char* key) const {
+  const FieldSpec& f = field(key);
+  if (!has_number_default(f))
+    throw std::logic_error(name_ + ": field \"" + key + "\" has no number_default in the registry");
+  return f.number_default;
 }
 
 double OpReader::number_or(const char* key, double fallback) const {
@@ -166,24 +174,22 @@ double OpReader::number_or(const char* key, double fallback) const {
 
 long OpReader::integer(const char* key) const {
   const FieldSpec& f = field(key);
+  if (!has(key) && has_number_default(f)) return long(f.number_default);
   return integer(key, long(f.lo), long(f.hi));
-}
-
-long OpReader::integer_or(const char* key, long fallback) const {
-  return has(key) ? integer(key) : fallback;
 }
 
 std::array<double, 2> OpReader::pair(const char* key) const {
   const FieldSpec& f = field(key);
+  if (!has(key) && has_number_default(f)) return {f.number_default, f.number_default};
   return pair(key, f.lo, f.hi);
 }
 
 std::string OpReader::choice(const char* key) const {
-  return choice_in(key, field(key).choices);
-}
-
-std::string OpReader::choice_or(const char* key, const char* fallback) const {
-  return has(key) ? choice(key) : fallback;
+  const FieldSpec& f = field(key);
+  if (!has(key))
+    for (const char* c : f.choices)
+      if (std::string_view(f.fallback) == c) return c;  // the registry's default choice
+  return choice_in(key, f.choices);
 }
 
 std::vector<std::vector<double>> OpReader::table(const char* key) const {

@@ -28,16 +28,20 @@ class OpReader {
   [[noreturn]] void fail(const char* key, const std::string& what) const;  // key "" = the op
 
   // The op's registry entry (op_schema.hpp): from then on the key-only reads below take the
-  // range and the choices from it, and allow_only() its keys.
+  // range, the choices and the constant default from it, and allow_only() its keys.
   void bind(const OpSpec& spec) { spec_ = &spec; }
   void allow_only() const;  // the registry's keys, besides "op"
+  // An absent field reads as the registry's number_default ([d, d] for a pair); one without a
+  // default is a missing field (InputError).
   double number(const char* key) const;
-  double number_or(const char* key, double fallback) const;  // fallback when absent
   long integer(const char* key) const;
-  long integer_or(const char* key, long fallback) const;
   std::array<double, 2> pair(const char* key) const;
+  // The registry's number_default of a field, for a default that is not a constant ("the
+  // shape's spacing, else 2"); a field without one is a bug (std::logic_error).
+  double number_default(const char* key) const;
+  double number_or(const char* key, double fallback) const;  // fallback when absent
+  // An absent choice reads as the registry's fallback when that is one of the choices.
   std::string choice(const char* key) const;
-  std::string choice_or(const char* key, const char* fallback) const;
   std::vector<std::vector<double>> table(const char* key) const;
 
   // The same with the range given: for a field whose range depends on another one (a fill's

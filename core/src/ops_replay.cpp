@@ -23,8 +23,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double uniform_value(const ScalarGrid& g, double fallback) {
-  return g.values.empty() ? fallback : g.values.front();
+// A create op's spacing or width when not given: the shape's own (uniform), else the registry's
+// default.
+double uniform_value(const OpReader& op, const ScalarGrid& g, const char* key) {
+  return g.values.empty() ? op.number_default(key) : g.values.front();
 }
 
 void check_grid_size(const OpReader& op, const char* key, double cols, double rows) {
@@ -57,8 +59,8 @@ void create_from_strokes_op(const OpReader& op, const OpContext& cx, Shapes& sha
   const auto strokes = op.strokes("strokes", 2);
   if (strokes.size() != 2) op.fail("strokes", "expected exactly 2 source strokes");
   HatchingShape& s = shapes.front();
-  const double spacing = op.number_or("spacing", uniform_value(s.spacing, 2));
-  const double width = op.number_or("width", uniform_value(s.width, 0.5));
+  const double spacing = op.number_or("spacing", uniform_value(op, s.spacing, "spacing"));
+  const double width = op.number_or("width", uniform_value(op, s.width, "width"));
   const auto widths = op.has("widths") ? op.pair("widths") : std::array{width, width};
   Polyline both = strokes[0];
   both.insert(both.end(), strokes[1].begin(), strokes[1].end());
@@ -71,8 +73,8 @@ void create_from_strokes_op(const OpReader& op, const OpContext& cx, Shapes& sha
 void create_from_curve_op(const OpReader& op, const OpContext& cx, Shapes& shapes) {
   const Polyline curve = op.closed_curve("curve");
   HatchingShape& s = shapes.front();
-  const double spacing = op.number_or("spacing", uniform_value(s.spacing, 2));
-  const double width = op.number_or("width", uniform_value(s.width, 0.5));
+  const double spacing = op.number_or("spacing", uniform_value(op, s.spacing, "spacing"));
+  const double width = op.number_or("width", uniform_value(op, s.width, "width"));
   const Tensor direction = s.direction.values.empty() ? Tensor{} : s.direction.values.front();
   create_from_curve(s, curve, spacing, width, grid_choice(op, s, bbox_of(curve)),
                     cx.scene.canvas_width, cx.scene.canvas_height);
@@ -127,10 +129,10 @@ void fill_op(const OpReader& op, const OpContext&, Shapes& shapes) {
                     : f.field == FillField::opacity  ? 1.0
                                                      : kInf;
   if (simple) {
-    f.alpha0 = f.alpha1 = op.number_or("alpha", 1);
+    f.alpha0 = f.alpha1 = op.number("alpha");
     if (!direction) f.value0 = f.value1 = op.number("value", lo, hi);
   } else {
-    const auto alphas = op.has("alphas") ? op.pair("alphas") : std::array{1.0, 1.0};
+    const auto alphas = op.pair("alphas");
     f.alpha0 = alphas[0];
     f.alpha1 = alphas[1];
     if (!direction) {
@@ -144,7 +146,7 @@ void fill_op(const OpReader& op, const OpContext&, Shapes& shapes) {
     f.start = f.stroke.front();
     f.end = f.stroke.back();
     if (f.kind == FillKind::radial)
-      f.mode = op.choice_or("mode", "source") == "source" ? RadialMode::source : RadialMode::vortex;
+      f.mode = op.choice("mode") == "source" ? RadialMode::source : RadialMode::vortex;
     else if (op.has("mode"))
       op.fail("mode", "only radial direction fills have a mode");
   } else {
@@ -215,7 +217,7 @@ GreyImage read_tone_source(const OpReader& op, const OpContext& cx) {
 void tone_op(const OpReader& op, const OpContext& cx, Shapes& shapes) {
   ToneTarget target;
   target.tone = read_tone_source(op, cx);
-  const bool on_canvas = op.choice_or("place", "bbox") == "canvas";
+  const bool on_canvas = op.choice("place") == "canvas";
   // "rect": [[x0, y0], [x1, y1]] places the target on that rectangle (an SVG <image>'s).
   std::optional<BBox> rect;
   if (op.has("rect")) {
@@ -225,25 +227,26 @@ void tone_op(const OpReader& op, const OpContext& cx, Shapes& shapes) {
   }
   ToneOptions o;
   tone::Settings& t = o.settings;
-  const std::string drive = op.choice_or("drive", "spacing");
+  const std::string drive = op.choice("drive");
   t.drive = drive == "width"  ? tone::Drive::width
             : drive == "both" ? tone::Drive::both
                               : tone::Drive::spacing;
-  t.pen.nib = op.number_or("nib", t.pen.nib);
-  t.pen.passes = int(op.integer_or("passes", 0));
-  t.width = op.number_or("width", 0);
-  t.max_width = op.number_or("max_width", 0);
-  t.spacing = op.number_or("spacing", 0);
-  t.min_spacing = op.number_or("min_spacing", 0);
-  t.max_spacing = op.number_or("max_spacing", 0);
-  t.max_layers = int(op.integer_or("layers", t.max_layers));
-  t.layer_switch = op.number_or("layer_switch", t.layer_switch);
-  o.cell = op.number_or("cell", 0);
-  o.refine = int(op.integer_or("refine", o.refine));
+  t.pen.nib = op.number("nib");
+  t.pen.passes = int(op.integer("passes"));
+  // Not constants ("from the nib", "the shape's cells"): the settings' own 0 = work it out.
+  t.width = op.number_or("width", t.width);
+  t.max_width = op.number_or("max_width", t.max_width);
+  t.spacing = op.number_or("spacing", t.spacing);
+  t.min_spacing = op.number_or("min_spacing", t.min_spacing);
+  t.max_spacing = op.number_or("max_spacing", t.max_spacing);
+  t.max_layers = int(op.integer("layers"));
+  t.layer_switch = op.number("layer_switch");
+  o.cell = op.number_or("cell", o.cell);
+  o.refine = int(op.integer("refine"));
   o.canvas_width = cx.scene.canvas_width;
   o.canvas_height = cx.scene.canvas_height;
-  o.image_direction = op.choice_or("direction", "keep") == "image";
-  o.direction_sigma = op.number_or("sigma", o.direction_sigma);
+  o.image_direction = op.choice("direction") == "image";
+  o.direction_sigma = op.number("sigma");
   if (o.image_direction && op.has("value"))
     op.fail("direction", "a constant tone has no edges to take a direction from");
   Shapes out;
@@ -303,7 +306,7 @@ void blend_op(const OpReader& op, const OpContext&, Shapes& shapes) {
   b.field = read_field(op);
   b.stroke = op.stroke("stroke");
   b.radius = op.number("radius");
-  b.alpha = op.number_or("alpha", 1);
+  b.alpha = op.number("alpha");
   const bool width = b.field == FillField::width, spacing = b.field == FillField::spacing;
   for (const char* key : {"width", "widths"})
     if (!width && op.has(key)) op.fail(key, "only width blends take widths");
@@ -335,7 +338,7 @@ void opacity_image_op(const OpReader& op, const OpContext& cx, Shapes& shapes) {
   // off the picture keep theirs.
   ToneTarget target;
   target.tone = read_image(op, cx);
-  const bool on_canvas = op.choice_or("place", "bbox") == "canvas";
+  const bool on_canvas = op.choice("place") == "canvas";
   for (HatchingShape& s : shapes) {
     target.place = on_canvas ? BBox{0, 0, cx.scene.canvas_width, cx.scene.canvas_height} : s.bbox;
     const std::vector<double> dark = tone_on_grid(s, target);

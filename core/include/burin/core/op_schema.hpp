@@ -39,7 +39,12 @@ struct FieldSpec {
   double lo = 0;
   double hi = std::numeric_limits<double>::infinity();
   bool required = false;
-  const char* fallback = "";  // the default, as the docs state it ("" = none)
+  // The default when it is a constant: replay reads it from here (OpReader::number, integer and
+  // pair fall back to it; a pair's is [d, d]) and the docs print it. NaN = none.
+  double number_default = std::numeric_limits<double>::quiet_NaN();
+  // The default in words where it is not (only) a constant; "{}" stands for number_default
+  // ("the shape's spacing, else {}"). "" with a number_default: the number alone.
+  const char* fallback = "";
   const char* help = "";
   std::vector<const char*> choices = {};
   // The `burin shape` option: nullptr derives "--" + key with '-' for '_'; "" = file only.
@@ -64,6 +69,10 @@ std::string op_names_sorted();  // "barrier, blend, ...": for messages
 
 // The command-line flag of a field ("" when it is set in the scene file only).
 std::string field_flag(const FieldSpec& f);
+// A field's default as the docs state it: fallback with number_default in place of "{}", or
+// number_default alone ("[d, d]" for a pair); "" = none.
+std::string field_default_text(const FieldSpec& f);
+bool has_number_default(const FieldSpec& f);
 // What a field accepts, for messages and docs: "number >= 0.05", "one of bbox | canvas", ...
 std::string field_kind_text(const FieldSpec& f);
 
