@@ -54,6 +54,12 @@ std::optional<json> replayed(const json& op) {
 // Ops in forms where their defaulted fields act (test data, not the registry's).
 std::vector<json> probe_ops() {
   const json stroke = {{1, 1}, {50, 40}};
+  // A dark disc on white, off the shape's centre: edges for the edge flow, darks for passes.
+  json tones = json::array();
+  for (int r = 0; r < 12; ++r) {
+    tones.push_back(json::array());
+    for (int c = 0; c < 16; ++c) tones[r].push_back(std::hypot(c - 5, r - 4) < 4 ? 0.95 : 0.05);
+  }
   const std::vector<json> ops{
       {{"op", "create_from_strokes"}, {"strokes", {{{5, 8}, {55, 12}}, {{5, 42}, {55, 45}}}}},
       {{"op", "create_from_curve"}, {"curve", {{10, 10}, {90, 10}, {50, 40}}}},
@@ -66,8 +72,9 @@ std::vector<json> probe_ops() {
        {"end", {100, 0}}},
       {{"op", "fill"}, {"field", "direction"}, {"kind", "radial"}, {"stroke", stroke}},
       {{"op", "blend"}, {"field", "width"}, {"stroke", stroke}, {"radius", 20}, {"width", 1}},
-      {{"op", "tone"}, {"tones", {{0.1, 0.9, 0.4}, {0.7, 0.3, 0.95}}}},
-      {{"op", "tone"}, {"tones", {{0.1, 0.9, 0.4}, {0.7, 0.3, 0.95}}}, {"direction", "image"}},
+      {{"op", "tone"}, {"tones", tones}},
+      {{"op", "tone"}, {"tones", tones}, {"drive", "both"}},
+      {{"op", "tone"}, {"tones", tones}, {"direction", "image"}},
       {{"op", "barrier"}, {"curve", stroke}},
   };
   return ops;
@@ -130,8 +137,11 @@ TEST(OpDefaults, AnAbsentFieldReplaysAsTheRegistryDefault) {
   // Every constant default shows in some probe, but for the ops the probes cannot run here
   // (an image file) and what the tone targets above cannot show.
   const std::set<std::string> unseen_ok{"opacity_image.place"};
-  for (const std::string& key : with_default)
-    if (!unseen_ok.count(key)) EXPECT_TRUE(seen.count(key)) << key << ": no probe shows it";
+  for (const std::string& key : with_default) {
+    if (!unseen_ok.count(key)) {
+      EXPECT_TRUE(seen.count(key)) << key << ": no probe shows it";
+    }
+  }
 }
 
 // A handler asking for a default the registry does not hold is a bug, not bad input.
