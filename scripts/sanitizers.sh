@@ -36,13 +36,15 @@ asan() {
   # table hatch whole sheets several times (minutes each at -O0); the constant patches, the
   # model tests and the small drawings run the same code. The flow matrix runs every profile x
   # flow mode at full size (about 10 minutes here); its GRBL, HP-GL and EBB streamers run in
-  # the plotter suite's own tests.
+  # the plotter suite's own tests. Left out because they measure memory, which ASan's shadow
+  # and quarantine inflate: the cli bounds tests (peak RSS against a limit) and the refused
+  # engine arena (an address-space ulimit, under which ASan cannot start).
   run_side_by_side \
     asan-core build-asan/tests/test_core '-Tone.RampAcrossA4IsMatchedAndMonotone:*TonePhoto*' "$env" \
     asan-gcode build-asan/tests/test_gcode '*' "$env" \
     asan-sim build-asan/tests/test_sim '*' "$env" \
     asan-plotter build-asan/tests/test_plotter '-*FlowMatrix*' "$env" \
-    asan-cli build-asan/tests/test_cli '*' "$env"
+    asan-cli build-asan/tests/test_cli '-BoundsCli.*:HatchCli.RefusedEngineMemoryNamesTheShapeAndTheSize' "$env"
 }
 
 tsan() {
