@@ -108,6 +108,13 @@ TEST(MessyIo, InkscapeLayerWordsGiveTheKeys) {
 }
 
 TEST(MessyIo, JobsCarryTheGridsOnlyWhenAShapeHasThem) {
+  // What the first shape's view holds, read while its job buffer is alive (the view points
+  // into it).
+  struct Seen {
+    unsigned grids = 0;
+    double choppiness_123 = -1;
+    std::size_t opacity_cells = 0;
+  };
   auto grids_of = [](const std::string& text) {
     Aligned job(pack_job(parse_scene_json(text, "s.json"), {}));
     JobHeader h;
@@ -115,16 +122,20 @@ TEST(MessyIo, JobsCarryTheGridsOnlyWhenAShapeHasThem) {
     ShapeView v;
     JobShapes shapes(job.data(), h);
     EXPECT_TRUE(shapes.next(v));
-    return std::pair{h.grids, v};
+    Seen seen;
+    seen.grids = h.grids;
+    if (v.choppiness.size() > 123) seen.choppiness_123 = v.choppiness[123];
+    seen.opacity_cells = v.opacity.size();
+    return seen;
   };
-  EXPECT_EQ(grids_of(scene_with("")).first, 0);
-  const auto [g1, v1] = grids_of(scene_with(R"(, "choppiness": 0.3)"));
-  EXPECT_EQ(g1, kJobGridChoppiness);
-  EXPECT_EQ(v1.choppiness[123], 0.3);
-  EXPECT_EQ(v1.opacity.size(), 0u);
-  const auto [g2, v2] = grids_of(scene_with(R"(, "feather": 5)"));
-  EXPECT_EQ(g2, kJobGridOpacity);
-  EXPECT_EQ(v2.opacity.size(), 2500u);
+  EXPECT_EQ(grids_of(scene_with("")).grids, 0u);
+  const Seen s1 = grids_of(scene_with(R"(, "choppiness": 0.3)"));
+  EXPECT_EQ(s1.grids, unsigned(kJobGridChoppiness));
+  EXPECT_EQ(s1.choppiness_123, 0.3);
+  EXPECT_EQ(s1.opacity_cells, 0u);
+  const Seen s2 = grids_of(scene_with(R"(, "feather": 5)"));
+  EXPECT_EQ(s2.grids, unsigned(kJobGridOpacity));
+  EXPECT_EQ(s2.opacity_cells, 2500u);
   // An unknown bit of byte 22 is a later version's.
   std::vector<std::uint8_t> b = pack_job(parse_scene_json(scene_with(""), "s.json"), {});
   b[22] = 4;
