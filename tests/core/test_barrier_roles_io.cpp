@@ -9,6 +9,7 @@
 #include "burin/core/job.hpp"
 #include "burin/core/job_writer.hpp"
 #include "burin/core/scene_io.hpp"
+#include "test_scene_support.hpp"
 #include "test_svg_support.hpp"
 
 namespace burin {
@@ -22,12 +23,7 @@ std::string scene_with(const std::string& barriers, const std::string& ops = "[]
 }
 
 std::string load_error(const std::string& text) {
-  try {
-    parse_scene_json(text, "s.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::load_error(text, "s.json");
 }
 
 TEST(BarrierRolesIo, SceneJsonObjectsGiveRolesPolylinesStayOrdinary) {

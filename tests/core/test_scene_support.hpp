@@ -18,10 +18,10 @@ inline std::string simple_shape(const std::string& extra = "") {
   return one_shape(R"("width": 0.5, "spacing": 2, "direction": 0)" + extra);
 }
 
-// The InputError message of parsing `text` as scene.json, or "" when it loads.
-inline std::string load_error(const std::string& text) {
+// The InputError message of parsing `text` as `file`, or "" when it loads.
+inline std::string load_error(const std::string& text, const std::string& file = "scene.json") {
   try {
-    parse_scene_json(text, "scene.json");
+    parse_scene_json(text, file);
   } catch (const InputError& e) {
     return e.what();
   }
