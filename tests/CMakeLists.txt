@@ -151,6 +151,14 @@ endif()
 add_test(NAME install_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_tree.sh
   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_tree PROPERTIES TIMEOUT 600)
+# burin doctor against USB boards that look plugged in: a fake sysfs and /dev in a private mount
+# namespace (tests/cli/doctor_usb_ports.py); as root only, skipped (77) where unshare is refused.
+if(BURIN_SYSTEM_PYTHON)
+  add_test(NAME doctor_usb_ports
+    COMMAND ${BURIN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/doctor_usb_ports.py
+            $<TARGET_FILE:burin> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(doctor_usb_ports PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+endif()
 # The battery of bad inputs and faults (scripts/fault-battery.sh, about 2 min): every case must be
 # refused naming its place, or done right; no data loss, hang or silent wrong output. It makes
 # device nodes with mknod, so it runs only as root.
