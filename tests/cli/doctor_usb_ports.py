@@ -36,7 +36,9 @@ Tty = namedtuple("Tty", "name vid pid product mode layout by_id")
 BOARDS = [
     Tty("ttyACM0", "04d8", "fd92", "EiBotBoard", 0o660, "acm", "usb-SchmalzHaus_EiBotBoard-if00"),
     Tty("ttyUSB0", "1a86", "7523", "USB Serial", 0o660, "usb-serial", None),
-    Tty("ttyACM1", "1234", "5678", "Unknown Gadget", 0o666, "acm", None),  # in no profile
+    # A vendor the GRBL profiles list, with a product they do not (an Arduino Mega): no match.
+    Tty("ttyACM1", "2341", "0042", "Arduino Mega 2560", 0o666, "acm", None),
+    Tty("ttyUSB1", "1234", "5678", "Unknown Gadget", 0o666, "usb-serial", None),  # in no profile
 ]
 NATIVE = Tty("ttyAMA0", None, None, None, 0o666, "native", None)  # a board's UART
 
@@ -152,6 +154,8 @@ class DoctorUsbPorts(unittest.TestCase):
         self.assertIn("axidraw-v3", self.expected.get("04d8:fd92", set()))
         self.assertIn("generic-grbl-servo", self.expected.get("1a86:7523", set()))
         self.assertNotIn("1234:5678", self.expected)
+        self.assertNotIn("2341:0042", self.expected)
+        self.assertTrue(any(i.startswith("2341:") for i in self.expected))  # but its vendor
         self.assertEqual(set(ports), {"/dev/" + t.name for t in BOARDS + [NATIVE]},
                          run.stdout)  # the virtual tty0 is not a serial port
         for b in BOARDS:
