@@ -105,15 +105,17 @@ class DoctorUsbPorts(unittest.TestCase):
     def setUpClass(cls):
         cls.burin, cls.source = os.path.realpath(sys.argv[1]), os.path.realpath(sys.argv[2])
         cls.tmp = tempfile.mkdtemp(prefix="burin-doctor-usb-")
+        cls.addClassCleanup(shutil.rmtree, cls.tmp)
         os.chmod(cls.tmp, 0o755)  # the unprivileged user walks into the fake /dev
         fake_sysfs(os.path.join(cls.tmp, "sys"))
         dev = os.path.join(cls.tmp, "dev")
         os.makedirs(os.path.join(dev, "serial", "by-id"))
         cls.dialout = grp.getgrnam("dialout").gr_gid
-        cls.ptys, binds = [], []
+        binds = []
         for t in BOARDS + [NATIVE]:
             master, slave = os.openpty()
-            cls.ptys += [master, slave]
+            cls.addClassCleanup(os.close, master)
+            cls.addClassCleanup(os.close, slave)
             pts = os.ttyname(slave)
             os.chown(pts, 0, cls.dialout)  # as udev leaves a serial device: root:dialout
             os.chmod(pts, t.mode)
@@ -127,12 +129,6 @@ class DoctorUsbPorts(unittest.TestCase):
         binds.append(f"mount --bind {shlex.quote(os.path.join(cls.tmp, 'sys'))} /sys")
         cls.setup = " && ".join(binds)
         cls.expected = profile_matches(cls.source)
-
-    @classmethod
-    def tearDownClass(cls):
-        for fd in cls.ptys:
-            os.close(fd)
-        shutil.rmtree(cls.tmp)
 
     def doctor(self, groups):
         """burin doctor in a fresh namespace, as USER with these supplementary groups."""
