@@ -18,6 +18,8 @@
 #include "pipeline.hpp"
 #include "progress.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::cli {
 
 namespace {

@@ -7,6 +7,8 @@
 #include "burin/core/svg_import.hpp"
 #include "commands.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::cli {
 
 namespace {

@@ -15,6 +15,7 @@
 
 namespace burin::cli {
 
+using namespace burin::core;   // scenes, marks, fields and the engine
 using namespace burin::gcode;  // the planner and the writers
 namespace {
 

@@ -16,6 +16,8 @@
 #include "burin/core/scene_io.hpp"
 #include "commands.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::cli {
 namespace {
 

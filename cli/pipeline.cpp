@@ -15,6 +15,7 @@
 
 namespace burin::cli {
 
+using namespace burin::core;   // scenes, marks, fields and the engine
 using namespace burin::gcode;  // the planner and the writers
 
 std::vector<Mark> hatch_with_progress(const Scene& scene, const HatchOptions& hatch, bool quiet,

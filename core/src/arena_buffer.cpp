@@ -5,7 +5,7 @@
 #include <new>
 #include <utility>
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 constexpr std::size_t kMapThreshold = std::size_t(2) << 20;  // one huge page
@@ -51,4 +51,4 @@ void ArenaBuffer::release() {
   data_ = nullptr;
 }
 
-}  // namespace burin
+}  // namespace burin::core

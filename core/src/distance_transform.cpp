@@ -5,7 +5,7 @@
 
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 
 std::vector<double> distance_two_pass(int cols, int rows, double cell_w, double cell_h,
                                       const std::vector<std::uint8_t>& seeds) {
@@ -71,4 +71,4 @@ std::vector<double> distance_dijkstra(int cols, int rows, double cell_w, double 
   return d;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -6,7 +6,7 @@
 #include "burin/core/engine.hpp"
 #include "burin/core/shape_view_host.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 GridValues doubles(const double* values, std::size_t stride, std::size_t count) {
@@ -69,4 +69,4 @@ double engine_step(const HatchingShape& shape, const EngineOptions& options) {
   return engine_step(v.view(), options);
 }
 
-}  // namespace burin
+}  // namespace burin::core

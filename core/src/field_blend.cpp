@@ -5,7 +5,7 @@
 #include "burin/core/dead_grid.hpp"
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 
 double blend_falloff(double d, double radius) {
   if (!(d < radius)) return 0;
@@ -96,4 +96,4 @@ LaplaceResult apply_multi_dir(HatchingShape& shape, const std::vector<Polyline>&
   return result;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -4,7 +4,7 @@
 
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 void set_grid(HatchingShape& shape, const GridChoice& grid, double canvas_w, double canvas_h) {
@@ -107,4 +107,4 @@ bool expand_to_cover(HatchingShape& shape, const BBox& box) {
   return true;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
@@ -41,4 +41,4 @@ void apply_feather(HatchingShape& shape, double width) {
       opacity.at(c, r) *= std::clamp(depth(shape.mask, shape.cell_centre(c, r)) / width, 0.0, 1.0);
 }
 
-}  // namespace burin
+}  // namespace burin::core

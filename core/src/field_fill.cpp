@@ -5,7 +5,7 @@
 
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 // Gradient parameter in [0, 1] of a cell centre: 0 for simple fills.
@@ -84,4 +84,4 @@ void apply_fill(HatchingShape& shape, const Fill& f) {
     }
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -11,7 +11,7 @@
 #include "burin/core/fields.hpp"
 #include "burin/core/tone_target.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 
@@ -118,9 +118,9 @@ void width_from_image(HatchingShape& shape, const GreyImage& image, double max_w
     }
 }
 
-}  // namespace burin
+}  // namespace burin::core
 
-namespace burin {
+namespace burin::core {
 
 void save_grey_png(const std::string& path, const GreyImage& image) {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
@@ -143,4 +143,4 @@ void save_grey_png(const std::string& path, const GreyImage& image) {
     throw std::runtime_error(path + ": cannot write PNG");
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -4,7 +4,7 @@
 
 #include "burin/core/fields.hpp"
 
-namespace burin {
+namespace burin::core {
 
 Tensor tensor_of(Vec2 d) {
   const double len = length(d);
@@ -200,9 +200,9 @@ std::vector<HatchingShape> crosshatch_copies(const HatchingShape& shape, double 
   return copies;
 }
 
-}  // namespace burin
+}  // namespace burin::core
 
-namespace burin {
+namespace burin::core {
 
 TensorChannels split_channels(const TensorGrid& g) {
   TensorChannels ch;
@@ -221,4 +221,4 @@ void join_channels(const TensorChannels& ch, TensorGrid& g) {
   for (std::size_t i = 0; i < g.size(); ++i) g.values[i] = Tensor{ch.xx[i], ch.xy[i], ch.yy[i]};
 }
 
-}  // namespace burin
+}  // namespace burin::core

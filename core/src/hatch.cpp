@@ -12,7 +12,7 @@
 #include "burin/core/engine.hpp"
 #include "burin/core/shape_view_host.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 constexpr std::size_t kArenaLimit = std::size_t(2) << 30;  // 2 GiB per shape
@@ -136,4 +136,4 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
   return marks;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -15,7 +15,7 @@
 
 #include "burin/core/tone_target.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 struct JpegError {
@@ -124,4 +124,4 @@ std::string data_uri_bytes(const std::string& uri) {
   return out;
 }
 
-}  // namespace burin
+}  // namespace burin::core

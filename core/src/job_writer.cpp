@@ -14,7 +14,7 @@
 #include "burin/core/job.hpp"
 #include "burin/core/shape_view_host.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 class Out {
@@ -327,4 +327,4 @@ std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& optio
   return out.bytes;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
@@ -197,4 +197,4 @@ void clear_laplacian_cache() {
   cache().stats = {};
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -12,7 +12,7 @@
 #include "burin/base/error.hpp"
 #include "burin/base/number_format.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 
@@ -241,4 +241,4 @@ void write_marks_svg(std::ostream& out, const std::vector<Mark>& marks, const Sc
   out << "</g>\n</svg>\n";
 }
 
-}  // namespace burin
+}  // namespace burin::core

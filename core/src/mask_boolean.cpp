@@ -17,7 +17,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -284,4 +284,4 @@ double mask_area(const std::vector<Polyline>& mask) {
   return area;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -5,7 +5,7 @@
 #include "burin/core/mask_boolean.hpp"
 #include "burin/core/scene.hpp"
 
-namespace burin {
+namespace burin::core {
 
 void resolve_occlusion(Scene& scene) {
   if (scene.occlusion == Occlusion::none) return;
@@ -29,4 +29,4 @@ void resolve_occlusion(Scene& scene) {
   }
 }
 
-}  // namespace burin
+}  // namespace burin::core

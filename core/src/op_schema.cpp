@@ -12,7 +12,7 @@
 #include "ops_reader.hpp"
 #include "scene_json_detail.hpp"
 
-namespace burin::ops {
+namespace burin::core::ops {
 namespace {
 
 using K = FieldKind;
@@ -514,4 +514,4 @@ std::string op_fields_markdown() {
   return out;
 }
 
-}  // namespace burin::ops
+}  // namespace burin::core::ops

@@ -8,7 +8,7 @@
 #include "burin/core/op_schema.hpp"
 #include "burin/core/scene.hpp"
 
-namespace burin::ops {
+namespace burin::core::ops {
 
 struct OpContext {
   const Scene& scene;
@@ -34,4 +34,4 @@ void feather_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void opacity_image_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 void barrier_op(const OpReader& op, const OpContext& cx, Shapes& shapes);
 
-}  // namespace burin::ops
+}  // namespace burin::core::ops

@@ -9,7 +9,7 @@
 #include "burin/base/error.hpp"
 #include "burin/core/mask_boolean.hpp"
 
-namespace burin::ops {
+namespace burin::core::ops {
 
 using nlohmann::json;
 
@@ -257,4 +257,4 @@ std::vector<Polyline> OpReader::strokes(const char* key, std::size_t min_count) 
   return out;
 }
 
-}  // namespace burin::ops
+}  // namespace burin::core::ops

@@ -10,7 +10,7 @@
 #include "burin/base/geometry.hpp"
 #include "burin/core/op_schema.hpp"
 
-namespace burin::ops {
+namespace burin::core::ops {
 
 inline constexpr long kMaxGridCells = 4'000'000;  // same limit as the scene loader
 inline constexpr double kMinSpacing = 0.05;       // mm, as the scene loader
@@ -71,4 +71,4 @@ class OpReader {
 
 std::string describe(const nlohmann::json& v);  // type (and value) for messages
 
-}  // namespace burin::ops
+}  // namespace burin::core::ops

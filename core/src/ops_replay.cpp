@@ -17,7 +17,7 @@
 #include "ops_reader.hpp"
 #include "scene_json_detail.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace ops {
 namespace {
 
@@ -410,4 +410,4 @@ bool ops_create_shape(const nlohmann::json& ops) {
   return spec != nullptr && spec->creates();
 }
 
-}  // namespace burin
+}  // namespace burin::core

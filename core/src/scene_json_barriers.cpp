@@ -7,7 +7,7 @@
 
 #include "scene_json_detail.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 namespace {
 
@@ -79,4 +79,4 @@ void read_barriers(const json& v, const At& at, HatchingShape& s) {
     s.barrier_roles = std::move(roles);
 }
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

@@ -11,7 +11,7 @@
 
 #include "burin/core/scene.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 using nlohmann::json;
 
@@ -74,4 +74,4 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
 // Text to JSON; syntax errors name line and column, duplicate keys their JSON pointer.
 json parse_text(const std::string& text, const std::string& file);
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

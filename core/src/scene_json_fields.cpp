@@ -6,7 +6,7 @@
 
 #include "scene_json_detail.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 namespace {
 
@@ -134,4 +134,4 @@ TensorGrid direction_field(const json& v, const At& at, int cols, int rows) {
   return resample(g, cols, rows);
 }
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

@@ -9,7 +9,7 @@
 #include "burin/core/tone_target.hpp"
 #include "scene_json_detail.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace scene_json {
 
@@ -220,4 +220,4 @@ Scene load_scene(const std::string& path, const SvgImportOptions& svg) {
   return ext == "svg" ? import_svg_scene(path, svg) : load_scene_json(path);
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -8,7 +8,7 @@
 
 #include "scene_json_detail.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 namespace {
 
@@ -220,4 +220,4 @@ void validate_mask(std::vector<Polyline>& mask, const At& at) {
   check_node(segments, mask, root, all, 0, at, budget);
 }
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

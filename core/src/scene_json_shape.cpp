@@ -8,7 +8,7 @@
 #include "burin/core/shape_view.hpp"
 #include "scene_json_detail.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 namespace {
 
@@ -276,4 +276,4 @@ Scene scene_from_json(const json& doc, const std::string& file, const std::strin
   return scene;
 }
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

@@ -6,7 +6,7 @@
 #include "burin/base/error.hpp"
 #include "scene_json_detail.hpp"
 
-namespace burin::scene_json {
+namespace burin::core::scene_json {
 
 namespace {
 // JSON pointer escaping (RFC 6901): "~" -> "~0", "/" -> "~1".
@@ -123,4 +123,4 @@ std::vector<Polyline> polylines(const json& v, const At& at, std::size_t min_poi
   return out;
 }
 
-}  // namespace burin::scene_json
+}  // namespace burin::core::scene_json

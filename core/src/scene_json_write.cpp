@@ -9,7 +9,7 @@
 
 #include "burin/core/svg_import.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 
@@ -86,4 +86,4 @@ void write_scene_json(std::ostream& out, const nlohmann::json& scene) {
   out << "\n";
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -18,7 +18,7 @@
 #include "svg_document.hpp"
 #include "svg_lines.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 
@@ -333,4 +333,4 @@ Scene parse_svg_auto(const std::string& text, const std::string& file,
   return scene;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/base/error.hpp"
 #include "svg_document.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace svg {
 
@@ -79,4 +79,4 @@ SvgLayout svg_auto_layout(const std::string& text, const std::string& source, co
   return out;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -11,7 +11,7 @@
 #include "svg_document.hpp"
 #include "svg_lines.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -306,4 +306,4 @@ PaintedDrawing read_painted(const pugi::xml_node& root, const Affine& to_mm, dou
   return out;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

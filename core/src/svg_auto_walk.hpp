@@ -10,7 +10,7 @@
 #include "burin/base/geometry.hpp"
 #include "svg_paint.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 // How a fill's hatching runs (docs/any-drawing.md, "Direction").
 struct DirectionChoice {
@@ -55,4 +55,4 @@ PaintedDrawing read_painted(const pugi::xml_node& root, const Affine& to_mm, dou
 // "30", "outline", "long-axis"; throws SvgSyntaxError otherwise.
 DirectionChoice parse_direction(const std::string& text);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

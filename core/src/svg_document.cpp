@@ -5,7 +5,7 @@
 
 #include "svg_document.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -98,4 +98,4 @@ std::string describe(const pugi::xml_node& el) {
   return "element " + path;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

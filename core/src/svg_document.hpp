@@ -5,7 +5,7 @@
 #include "burin/core/svg_import.hpp"
 #include "svg_geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 struct Frame {
   Affine to_mm;                        // user units of the root to scene millimetres
@@ -18,4 +18,4 @@ std::string describe(const pugi::xml_node& element);  // element "id", or its po
 // Scene mm back to the root's user units (to_mm inverted); the layout's shape_ids left empty.
 SvgLayout layout_to_user_units(const Affine& to_mm, const std::string& source);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

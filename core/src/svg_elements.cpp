@@ -8,7 +8,7 @@
 
 #include "svg_geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -115,4 +115,4 @@ std::vector<Subpath> element_subpaths(const pugi::xml_node& el, const Affine& to
   return flatten_path(d, to_mm, tol);
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -10,7 +10,7 @@
 
 #include "burin/base/geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 struct SvgSyntaxError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -50,4 +50,4 @@ bool is_geometry(std::string_view element_name);
 std::vector<Subpath> element_subpaths(const pugi::xml_node& element, const Affine& to_mm,
                                       double tolerance);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -18,7 +18,7 @@
 #include "svg_document.hpp"
 #include "svg_shape_params.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 
@@ -524,4 +524,4 @@ bool svg_uses_layers(const std::string& text) {
   return false;
 }
 
-}  // namespace burin
+}  // namespace burin::core

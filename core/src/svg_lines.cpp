@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -149,4 +149,4 @@ std::vector<Polyline> cut_line(const Polyline& line, const std::vector<Polyline>
   return out;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

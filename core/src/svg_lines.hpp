@@ -5,7 +5,7 @@
 
 #include "burin/base/geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 // The dashes of `line` (SVG 1.1 11.4): `pattern` of even length, lengths in mm along the line,
 // the pattern starting `offset` mm in. An empty pattern returns the line itself.
@@ -19,4 +19,4 @@ std::vector<Polyline> cut_line(const Polyline& line, const std::vector<Polyline>
 // Even-odd point-in-region test for closed curves.
 bool inside_region(Vec2 p, const std::vector<Polyline>& curves);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -154,4 +154,4 @@ Rgb PaintField::darkest() const {
   return best->rgb;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -10,7 +10,7 @@
 #include "svg_geometry.hpp"
 #include "svg_style.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 struct GradientStop {
   double offset = 0;  // 0..1
@@ -46,4 +46,4 @@ class PaintField {
 // Affine inverse; throws SvgSyntaxError for a singular matrix.
 Affine inverse(const Affine& m);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

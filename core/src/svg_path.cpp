@@ -12,7 +12,7 @@
 
 #include "svg_geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -273,4 +273,4 @@ std::vector<Subpath> flatten_path(std::string_view d, const Affine& to_mm, doubl
   return f.finish();
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -9,7 +9,7 @@
 #include "svg_geometry.hpp"
 #include "svg_shape_params.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -113,4 +113,4 @@ ShapeParams shape_params(const pugi::xml_node& layer, int index) {
   return p;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -5,7 +5,7 @@
 #include <pugixml.hpp>
 #include <string>
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 struct ShapeParams {
   std::string name;     // label without its key=value words, else the id
@@ -22,4 +22,4 @@ bool has_shape_params(const pugi::xml_node& layer);
 // loader checks their values); throws SvgSyntaxError for a halo that is no number.
 nlohmann::json document_params(const pugi::xml_node& svg);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

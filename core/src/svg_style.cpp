@@ -11,7 +11,7 @@
 
 #include "svg_geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 namespace {
 
@@ -233,4 +233,4 @@ Style cascade(const Style& parent, const pugi::xml_node& el) {
   return s;
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 // An sRGB colour, components 0..1.
 struct Rgb {
@@ -50,4 +50,4 @@ Rgb parse_colour(const std::string& text);
 // The referenced id of "url(#id)" (or of "#id" in an href); "" when it is neither.
 std::string url_id(const std::string& text);
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

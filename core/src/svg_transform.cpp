@@ -6,7 +6,7 @@
 
 #include "svg_geometry.hpp"
 
-namespace burin::svg {
+namespace burin::core::svg {
 
 Affine Affine::operator*(const Affine& o) const {
   return {a * o.a + c * o.b, b * o.a + d * o.b,     a * o.c + c * o.d,
@@ -88,4 +88,4 @@ Affine parse_transform(std::string_view text) {
   }
 }
 
-}  // namespace burin::svg
+}  // namespace burin::core::svg

@@ -6,7 +6,7 @@
 
 #include "burin/base/pass_width.hpp"
 
-namespace burin::tone {
+namespace burin::core::tone {
 
 double drawn_width(double w, double w_max, const Pen& pen) {
   if (!(w > 0)) return 0;
@@ -103,4 +103,4 @@ double coverage_of(const Hatch& h, const Settings& in) {
   return stacked_coverage(layer_coverage(uniform_drawn(h.width, s.pen), h.spacing), h.layers);
 }
 
-}  // namespace burin::tone
+}  // namespace burin::core::tone

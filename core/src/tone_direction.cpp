@@ -5,7 +5,7 @@
 
 #include "burin/core/tone_target.hpp"
 
-namespace burin {
+namespace burin::core {
 
 void direction_from_tone(HatchingShape& shape, const ToneTarget& target, double sigma_mm) {
   const GreyImage& img = target.tone;
@@ -51,4 +51,4 @@ void direction_from_tone(HatchingShape& shape, const ToneTarget& target, double 
     }
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/core/scene_io.hpp"
 #include "burin/core/tone_target.hpp"
 
-namespace burin {
+namespace burin::core {
 
 bool is_picture_path(const std::string& path) {
   const std::size_t dot = path.find_last_of('.');
@@ -65,4 +65,4 @@ Scene picture_scene(const std::string& path, const PictureOptions& o) {
   return parse_scene_json(scene.dump(), path);
 }
 
-}  // namespace burin
+}  // namespace burin::core

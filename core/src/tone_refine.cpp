@@ -11,7 +11,7 @@
 #include "burin/core/hatch.hpp"
 #include "burin/core/tone_refine.hpp"
 
-namespace burin {
+namespace burin::core {
 namespace {
 
 // Separable box blur of radius r cells (twice), edges replicated.
@@ -86,4 +86,4 @@ void refine_tone_spacing(std::vector<HatchingShape>& layers,
   }
 }
 
-}  // namespace burin
+}  // namespace burin::core

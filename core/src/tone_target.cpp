@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace burin {
+namespace burin::core {
 
 std::vector<double> tone_on_grid(const HatchingShape& shape, const ToneTarget& target) {
   std::vector<double> out(std::size_t(shape.cols) * std::size_t(shape.rows), 0.0);
@@ -75,4 +75,4 @@ std::vector<HatchingShape> apply_tone(const HatchingShape& input, const ToneTarg
   return out;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 #include "burin/base/error.hpp"
 #include "burin/core/wire_frames.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 using wire::get_u16;
@@ -180,4 +180,4 @@ std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
   return names;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -5,6 +5,8 @@
 #include "board.h"
 #include "burin/core/job.hpp"
 
+using namespace burin::core;  // the engine, the job and the wire frames
+
 namespace burin::fw {
 
 namespace {

@@ -13,7 +13,7 @@ class Frame {
  public:
   // Sends the header and the head: `head` holds the table's fields by index (nullptr for a
   // frame without a head); `tail_bytes` follow through bytes()/f32().
-  Frame(wire::FrameType type, const std::uint32_t* head, std::uint32_t tail_bytes = 0);
+  Frame(core::wire::FrameType type, const std::uint32_t* head, std::uint32_t tail_bytes = 0);
   void bytes(const std::uint8_t* p, std::size_t n);
   void u8(std::uint8_t v) { bytes(&v, 1); }
   void u32(std::uint32_t v);

@@ -5,6 +5,8 @@
 #include "burin/base/number_chars.hpp"
 #include "frames.hpp"
 
+using namespace burin::core;  // the engine, the job and the wire frames
+
 namespace burin::fw {
 
 namespace {

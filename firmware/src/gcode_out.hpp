@@ -19,12 +19,12 @@ namespace burin::fw {
 class GcodeOut {
  public:
   // Bytes of pass buffers a job's section asks for (8-aligned).
-  static std::size_t bytes_needed(const JobGcode& g);
+  static std::size_t bytes_needed(const core::JobGcode& g);
   // Carves the buffers from [memory, memory + bytes) and sends the start lines.
-  wire::GcodeStatus begin(const JobGcode& g, std::uint8_t* memory, std::size_t bytes);
-  void mark(const MarkView& m);  // nothing once a status other than ok is set
+  core::wire::GcodeStatus begin(const core::JobGcode& g, std::uint8_t* memory, std::size_t bytes);
+  void mark(const core::MarkView& m);  // nothing once a status other than ok is set
   // Sends the end lines (when ok) and the 'C' frame; returns the status.
-  wire::GcodeStatus finish();
+  core::wire::GcodeStatus finish();
 
  private:
   // A pen-down path: travel and pen down before its first point, G1 to every point, pen up.
@@ -36,14 +36,14 @@ class GcodeOut {
   void move(const char* word, Vec2 sheet, double feed);  // one G0/G1 line
   void send_line();
 
-  JobGcode g_;
-  wire::GcodeStatus status_ = wire::GcodeStatus::ok;
-  FixedVector<MarkPoint> mark_;  // the mark on the sheet
-  Vec2* p_ = nullptr;            // spine
+  core::JobGcode g_;
+  core::wire::GcodeStatus status_ = core::wire::GcodeStatus::ok;
+  FixedVector<core::MarkPoint> mark_;  // the mark on the sheet
+  Vec2* p_ = nullptr;                  // spine
   double *w_ = nullptr, *s_ = nullptr;
   pass_core::PassScratch scratch_{};
   pass_core::PassPieces pieces_{nullptr, 0, nullptr, 0};
-  StaticVector<char, wire::kGcodeMaxLine + 1> line_;  // one line and its '\n'
+  StaticVector<char, core::wire::kGcodeMaxLine + 1> line_;  // one line and its '\n'
   std::size_t path_points_ = 0;
   std::uint32_t lines_ = 0, marks_ = 0, longest_ = 0, buffer_bytes_ = 0;
 };

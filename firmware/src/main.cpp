@@ -12,6 +12,8 @@
 #include "frames.hpp"
 #include "gcode_out.hpp"
 
+using namespace burin::core;  // the engine, the job and the wire frames
+
 #ifndef BURIN_FW_JOB_BYTES
 #define BURIN_FW_JOB_BYTES (256 * 1024)
 #endif

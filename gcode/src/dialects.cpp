@@ -5,6 +5,8 @@
 #include "burin/gcode/dialect_writer.hpp"
 #include "writer_parts.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 
 const DialectWriter& dialect_writer(Dialect dialect) {

@@ -11,6 +11,8 @@
 #include "writer_fit.hpp"
 #include "writer_parts.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "burin/base/error.hpp"
 #include "burin/machine/ebb_moves.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode::ebb {
 namespace {
 

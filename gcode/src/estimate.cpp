@@ -7,6 +7,8 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_parts.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

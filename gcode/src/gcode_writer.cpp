@@ -9,6 +9,8 @@
 #include "burin/machine/machine_map.hpp"
 #include "writer_fit.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -6,6 +6,8 @@
 #include "burin/gcode/writers.hpp"
 #include "writer_parts.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -13,6 +13,8 @@
 #include "burin/gcode/passes.hpp"
 #include "burin/machine/machine_map.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

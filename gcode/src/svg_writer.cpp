@@ -4,6 +4,8 @@
 #include "burin/base/number_format.hpp"
 #include "burin/gcode/writers.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 
 void write_plan_svg(const Plan& plan, const MachineProfile& machine, std::ostream& out) {

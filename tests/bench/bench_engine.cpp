@@ -15,6 +15,8 @@
 #include "burin/core/shape_view_host.hpp"
 #include "core/shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 
 using namespace burin;

@@ -10,6 +10,8 @@
 #include "burin/base/text_file.hpp"
 #include "burin/core/scene_io.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 
 using namespace burin;

@@ -10,6 +10,8 @@
 #include "burin/core/fields.hpp"
 #include "burin/core/laplacian.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -16,6 +16,7 @@
 
 namespace burin {
 
+using namespace burin::core;   // scenes, marks, fields and the engine
 using namespace burin::gcode;  // the planner and the writers
 namespace {
 

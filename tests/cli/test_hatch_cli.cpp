@@ -10,6 +10,8 @@
 #include "burin/core/scene_io.hpp"
 #include "cli_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

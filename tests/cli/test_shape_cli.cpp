@@ -10,6 +10,8 @@
 #include "burin/core/op_schema.hpp"
 #include "cli_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 
 namespace test = burin::test;
@@ -143,14 +145,14 @@ TEST_F(ShapeCli, CreateOpsStartANewSceneAndShape) {
 // The sub-commands come from the op registry: every registered op is one (with its alias), and
 // every field with a flag is one of its options.
 TEST_F(ShapeCli, EveryRegisteredOpIsASubCommandWithItsFieldsAsOptions) {
-  for (const burin::ops::OpSpec& spec : burin::ops::op_registry()) {
+  for (const ops::OpSpec& spec : ops::op_registry()) {
     for (const std::string& name : {std::string(spec.name), std::string(spec.alias)}) {
       if (name.empty()) continue;
       const CliRun r = burin("shape " + name + " --help");
       ASSERT_EQ(r.code, 0) << name << ": " << r.err;
       EXPECT_NE(r.out.find(spec.description), std::string::npos) << name;
-      for (const burin::ops::FieldSpec& f : spec.fields) {
-        const std::string flag = burin::ops::field_flag(f);
+      for (const ops::FieldSpec& f : spec.fields) {
+        const std::string flag = ops::field_flag(f);
         if (!flag.empty()) {
           EXPECT_NE(r.out.find(flag + " "), std::string::npos) << name << flag;
         }

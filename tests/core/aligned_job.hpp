@@ -20,8 +20,8 @@ struct Aligned {
 
 // The job's CRC after a test changed its bytes (so that the damage meets the other checks).
 inline void recrc(std::vector<std::uint8_t>& b) {
-  std::uint32_t crc = crc32_update(0, b.data(), 28);
-  crc = crc32_update(crc, b.data() + kJobHeaderBytes, b.size() - kJobHeaderBytes);
+  std::uint32_t crc = core::crc32_update(0, b.data(), 28);
+  crc = core::crc32_update(crc, b.data() + core::kJobHeaderBytes, b.size() - core::kJobHeaderBytes);
   std::memcpy(b.data() + 28, &crc, 4);
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 
 namespace {

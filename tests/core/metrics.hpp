@@ -16,31 +16,32 @@ struct SpacingStats {
 };
 
 // Plain bilinear field samples (no barrier rules: metrics keep away from barriers).
-double field_spacing(const HatchingShape& s, Vec2 p);
-Vec2 field_direction(const HatchingShape& s, Vec2 p);  // unit, sign arbitrary
+double field_spacing(const core::HatchingShape& s, Vec2 p);
+Vec2 field_direction(const core::HatchingShape& s, Vec2 p);  // unit, sign arbitrary
 
-bool inside_mask(const HatchingShape& s, Vec2 p);  // even-odd over all mask curves
-double distance_to_mask_edges(const HatchingShape& s, Vec2 p);
-double distance_to_barriers(const HatchingShape& s, Vec2 p);  // 1e300 without barriers
+bool inside_mask(const core::HatchingShape& s, Vec2 p);  // even-odd over all mask curves
+double distance_to_mask_edges(const core::HatchingShape& s, Vec2 p);
+double distance_to_barriers(const core::HatchingShape& s, Vec2 p);  // 1e300 without barriers
 
 // Spine points farther than d_sep from mask edges and barriers: nearest *other* mark / d_sep.
-SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks);
+SpacingStats spacing_ratio(const core::HatchingShape& s, const std::vector<core::Mark>& marks);
 // Fraction of interior sample points (a grid of d_sep/4) farther than 0.75 d_sep from every mark.
-double cavity_fraction(const HatchingShape& s, const std::vector<Mark>& marks);
+double cavity_fraction(const core::HatchingShape& s, const std::vector<core::Mark>& marks);
 // Mark segments that cross a barrier segment.
-std::size_t barrier_crossings(const HatchingShape& s, const std::vector<Mark>& marks);
+std::size_t barrier_crossings(const core::HatchingShape& s, const std::vector<core::Mark>& marks);
 // Mark points outside the mask by more than `tolerance` mm.
-std::size_t points_outside_mask(const HatchingShape& s, const std::vector<Mark>& marks,
+std::size_t points_outside_mask(const core::HatchingShape& s, const std::vector<core::Mark>& marks,
                                 double tolerance = 0.05);
 // Fraction of mark segments farther than `margin` from barriers (and one d_sep from the mask
 // edge) whose direction is within `degrees` of the field direction at their midpoint.
-double tangent_agreement(const HatchingShape& s, const std::vector<Mark>& marks, double degrees,
-                         double margin);
+double tangent_agreement(const core::HatchingShape& s, const std::vector<core::Mark>& marks,
+                         double degrees, double margin);
 // Same, against a caller's direction function per point (leak test: one field per side).
 template <class Dir, class Keep>
-double tangent_agreement_with(const std::vector<Mark>& marks, double degrees, Dir dir, Keep keep);
+double tangent_agreement_with(const std::vector<core::Mark>& marks, double degrees, Dir dir,
+                              Keep keep);
 
-std::size_t total_points(const std::vector<Mark>& marks);
+std::size_t total_points(const std::vector<core::Mark>& marks);
 
 }  // namespace burin::test
 

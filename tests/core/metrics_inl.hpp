@@ -6,10 +6,11 @@
 namespace burin::test {
 
 template <class Dir, class Keep>
-double tangent_agreement_with(const std::vector<Mark>& marks, double degrees, Dir dir, Keep keep) {
+double tangent_agreement_with(const std::vector<core::Mark>& marks, double degrees, Dir dir,
+                              Keep keep) {
   const double limit = std::cos(degrees * std::numbers::pi / 180);
   std::size_t n = 0, good = 0;
-  for (const Mark& m : marks)
+  for (const core::Mark& m : marks)
     for (std::size_t i = 1; i < m.points.size(); ++i) {
       const Vec2 a{m.points[i - 1].x, m.points[i - 1].y}, b{m.points[i].x, m.points[i].y};
       const double len = distance(a, b);

@@ -64,7 +64,7 @@ inline double outline_distance(Vec2 p, const std::vector<Polyline>& curves) {
 
 // Points along a mark's spine: its vertices and three points inside each segment, so a
 // segment that jumps across a region is caught too.
-inline std::vector<Vec2> spine_samples(const Mark& m) {
+inline std::vector<Vec2> spine_samples(const core::Mark& m) {
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const Vec2 b{m.points[i].x, m.points[i].y};
@@ -78,9 +78,9 @@ inline std::vector<Vec2> spine_samples(const Mark& m) {
 }
 
 // Distance from p to the nearest spine segment of the marks of shape `index`.
-inline double mark_distance(Vec2 p, const std::vector<Mark>& marks, int index) {
+inline double mark_distance(Vec2 p, const std::vector<core::Mark>& marks, int index) {
   double best = 1e300;
-  for (const Mark& m : marks) {
+  for (const core::Mark& m : marks) {
     if (m.shape_index != index) continue;
     for (std::size_t i = 1; i < m.points.size(); ++i)
       best = std::min(best, segment_distance(p, {m.points[i - 1].x, m.points[i - 1].y},
@@ -91,10 +91,10 @@ inline double mark_distance(Vec2 p, const std::vector<Mark>& marks, int index) {
 
 // How deep into the region `curves` grown by `halo` mm the marks of shape `index` reach, in mm
 // (0 when they stay out; points on the grown outline itself count as out).
-inline double worst_intrusion(const std::vector<Mark>& marks, int index,
+inline double worst_intrusion(const std::vector<core::Mark>& marks, int index,
                               const std::vector<Polyline>& curves, double halo) {
   double worst = 0;
-  for (const Mark& m : marks) {
+  for (const core::Mark& m : marks) {
     if (m.shape_index != index) continue;
     for (Vec2 p : spine_samples(m)) {
       const double d = outline_distance(p, curves);
@@ -104,9 +104,9 @@ inline double worst_intrusion(const std::vector<Mark>& marks, int index,
   return worst;
 }
 
-inline std::size_t marks_of(const std::vector<Mark>& marks, int index) {
+inline std::size_t marks_of(const std::vector<core::Mark>& marks, int index) {
   return std::size_t(std::count_if(marks.begin(), marks.end(),
-                                   [&](const Mark& m) { return m.shape_index == index; }));
+                                   [&](const core::Mark& m) { return m.shape_index == index; }));
 }
 
 }  // namespace burin::test

@@ -11,6 +11,8 @@
 #include "burin/core/shape_view_host.hpp"
 #include "shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};

@@ -9,6 +9,8 @@
 #include "metrics.hpp"
 #include "shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

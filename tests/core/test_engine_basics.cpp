@@ -9,7 +9,9 @@
 #include "metrics.hpp"
 #include "shape_builder.hpp"
 
-namespace burin::engine {
+using namespace burin::core;  // scenes, marks, fields and the engine
+
+namespace burin::core::engine {
 extern const bool kBuiltWithoutExceptionsAndRtti;
 }
 

@@ -10,6 +10,8 @@
 #include "metrics.hpp"
 #include "shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "burin/core/arena_buffer.hpp"
 #include "engine/occupancy.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "burin/core/scene_io.hpp"
 #include "shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

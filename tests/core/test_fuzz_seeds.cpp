@@ -14,6 +14,8 @@
 #include "burin/core/scene_io.hpp"
 #include "burin/core/svg_import.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,12 +49,13 @@ void every_seed(const char* target, Parse parse) {
 }  // namespace
 
 TEST(FuzzSeeds, SceneSeedsLoadOrFailWithAnInputError) {
-  every_seed("fuzz_scene_json", [](const std::string& t) { burin::parse_scene_json(t, "seed"); });
+  every_seed("fuzz_scene_json",
+             [](const std::string& t) { burin::core::parse_scene_json(t, "seed"); });
 }
 
 TEST(FuzzSeeds, SvgSeedsImportOrFailWithAnInputError) {
   every_seed("fuzz_svg_import", [](const std::string& t) {
-    burin::parse_svg_scene(t, "seed");
-    burin::svg_to_scene_json(t, "seed", {}).dump();  // the JSON a user's import writes
+    burin::core::parse_svg_scene(t, "seed");
+    burin::core::svg_to_scene_json(t, "seed", {}).dump();  // the JSON a user's import writes
   });
 }

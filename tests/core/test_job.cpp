@@ -18,6 +18,8 @@
 #include "burin/core/shape_view_host.hpp"
 #include "shape_builder.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -12,6 +12,8 @@
 #include "burin/core/job_writer.hpp"
 #include "burin/core/scene_io.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -2,6 +2,8 @@
 
 #include "burin/core/laplacian.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -9,6 +9,8 @@
 #include "burin/core/marks_io.hpp"
 #include "burin/core/svg_import.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

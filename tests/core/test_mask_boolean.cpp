@@ -7,6 +7,8 @@
 #include "burin/core/ops.hpp"
 #include "test_ops_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

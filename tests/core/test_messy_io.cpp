@@ -12,6 +12,8 @@
 #include "test_scene_support.hpp"
 #include "test_svg_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

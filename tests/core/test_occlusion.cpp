@@ -15,6 +15,8 @@
 #include "burin/core/scene_io.hpp"
 #include "occlusion_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

@@ -17,6 +17,8 @@
 #include "ops_reader.hpp"
 #include "test_ops_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

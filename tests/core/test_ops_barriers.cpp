@@ -4,6 +4,8 @@
 #include "burin/core/fields.hpp"
 #include "test_ops_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

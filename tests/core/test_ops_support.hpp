@@ -8,16 +8,16 @@
 
 namespace burin::test {
 
-inline HatchingShape grid_shape(BBox box, int cols, int rows, double width = 0.5,
-                                double spacing = 2.0, Tensor dir = Tensor{}) {
-  HatchingShape s;
+inline core::HatchingShape grid_shape(BBox box, int cols, int rows, double width = 0.5,
+                                      double spacing = 2.0, core::Tensor dir = core::Tensor{}) {
+  core::HatchingShape s;
   s.name = "s";
   s.bbox = box;
   s.cols = cols;
   s.rows = rows;
-  s.width = ScalarGrid(cols, rows, width);
-  s.spacing = ScalarGrid(cols, rows, spacing);
-  s.direction = TensorGrid(cols, rows, dir);
+  s.width = core::ScalarGrid(cols, rows, width);
+  s.spacing = core::ScalarGrid(cols, rows, spacing);
+  s.direction = core::TensorGrid(cols, rows, dir);
   s.mask = {Polyline{{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}}};
   return s;
 }

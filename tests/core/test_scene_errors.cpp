@@ -6,6 +6,8 @@
 
 #include "test_scene_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

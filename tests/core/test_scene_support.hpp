@@ -21,7 +21,7 @@ inline std::string simple_shape(const std::string& extra = "") {
 // The InputError message of parsing `text` as `file`, or "" when it loads.
 inline std::string load_error(const std::string& text, const std::string& file = "scene.json") {
   try {
-    parse_scene_json(text, file);
+    core::parse_scene_json(text, file);
   } catch (const InputError& e) {
     return e.what();
   }

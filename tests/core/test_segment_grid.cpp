@@ -11,9 +11,9 @@
 namespace burin::test {
 namespace {
 
-using engine::Carver;
-using engine::Segment;
-using engine::SegmentGrid;
+using core::engine::Carver;
+using core::engine::Segment;
+using core::engine::SegmentGrid;
 
 constexpr int kCols = 40, kRows = 30;
 

@@ -16,6 +16,8 @@
 #include "burin/core/svg_import.hpp"
 #include "burin/core/tone.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

@@ -3,6 +3,8 @@
 
 #include "test_svg_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

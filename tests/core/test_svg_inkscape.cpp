@@ -10,6 +10,8 @@
 #include "burin/core/scene_io.hpp"
 #include "test_svg_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

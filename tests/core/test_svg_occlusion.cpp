@@ -10,6 +10,8 @@
 #include "occlusion_support.hpp"
 #include "test_svg_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::test {
 namespace {
 

@@ -33,14 +33,14 @@ inline std::vector<Polyline> curves(const nlohmann::json& lines) {
 // Barrier polylines imported from `d` (drawn as a barrier path) with the given tolerance.
 inline std::vector<Polyline> barrier_curves(const std::string& d, double tolerance = 0.05,
                                             const std::string& attrs = "") {
-  const nlohmann::json scene = svg_to_scene_json(
+  const nlohmann::json scene = core::svg_to_scene_json(
       drawing(R"(<path id="barrier1" d=")" + d + "\" " + attrs + "/>"), "t.svg", {tolerance});
   return curves(scene["shapes"][0]["barriers"]);
 }
 
 inline std::string import_error(const std::string& svg) {
   try {
-    svg_to_scene_json(svg, "drawing.svg");
+    core::svg_to_scene_json(svg, "drawing.svg");
   } catch (const InputError& e) {
     return e.what();
   }

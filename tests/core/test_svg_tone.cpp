@@ -11,6 +11,8 @@
 #include "burin/core/svg_import.hpp"
 #include "burin/core/tone_target.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

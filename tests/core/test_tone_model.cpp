@@ -6,7 +6,9 @@
 
 #include "burin/core/tone.hpp"
 
-namespace burin::tone {
+using namespace burin::core;  // scenes, marks, fields and the engine
+
+namespace burin::core::tone {
 namespace {
 
 TEST(ToneModel, UniformMarkDrawsItsWidthOrOneNib) {
@@ -124,4 +126,4 @@ TEST(ToneModel, LayersAddedForDarkTonesWithoutAJumpInTone) {
 }
 
 }  // namespace
-}  // namespace burin::tone
+}  // namespace burin::core::tone

@@ -16,6 +16,8 @@
 #include "burin/core/tone_target.hpp"
 #include "test_ops_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -9,6 +9,8 @@
 #include "burin/core/wire_decode.hpp"
 #include "burin/core/wire_frames.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

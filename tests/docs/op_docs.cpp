@@ -4,7 +4,9 @@
 
 #include "burin/core/op_schema.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 int main() {
-  std::cout << burin::ops::op_fields_markdown();
+  std::cout << burin::core::ops::op_fields_markdown();
   return 0;
 }

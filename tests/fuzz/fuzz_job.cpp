@@ -20,35 +20,36 @@
 #include "burin/core/wire_decode.hpp"
 #include "burin/core/wire_frames.hpp"
 
+namespace wire = burin::core::wire;
+
 namespace {
 
 // The table's head coding both ways: decode, encode, decode gives the same values.
 void check_head(const std::uint8_t* payload, std::size_t n, std::uint8_t type) {
-  const burin::wire::FrameLayout* f =
-      burin::wire::find_layout(static_cast<burin::wire::FrameType>(type));
+  const wire::FrameLayout* f = wire::find_layout(static_cast<wire::FrameType>(type));
   if (f == nullptr || n < f->head_bytes) return;
-  std::uint32_t v[burin::wire::kMaxFields], again[burin::wire::kMaxFields];
-  std::uint8_t head[burin::wire::kMaxHeadBytes];
-  burin::wire::decode_head(*f, payload, v);
-  burin::wire::encode_head(*f, v, head);
-  burin::wire::decode_head(*f, head, again);
+  std::uint32_t v[wire::kMaxFields], again[wire::kMaxFields];
+  std::uint8_t head[wire::kMaxHeadBytes];
+  wire::decode_head(*f, payload, v);
+  wire::encode_head(*f, v, head);
+  wire::decode_head(*f, head, again);
   if (std::memcmp(v, again, f->field_count * sizeof v[0]) != 0) __builtin_trap();
 }
 
 int fuzz_frames(const std::uint8_t* data, std::size_t size) {
   std::vector<std::uint8_t> bytes(data, data + size);
-  for (std::size_t i = 0; i + burin::wire::kFrameOverhead <= bytes.size();) {
+  for (std::size_t i = 0; i + wire::kFrameOverhead <= bytes.size();) {
     std::uint32_t n;
     std::memcpy(&n, &bytes[i + 2], 4);
-    if (n > bytes.size() - i - burin::wire::kFrameOverhead) break;
-    const std::uint32_t crc = burin::crc32_update(0, &bytes[i + 1], 5 + std::size_t(n));
-    burin::wire::put_u32(&bytes[i + 6 + n], crc);
+    if (n > bytes.size() - i - wire::kFrameOverhead) break;
+    const std::uint32_t crc = burin::core::crc32_update(0, &bytes[i + 1], 5 + std::size_t(n));
+    wire::put_u32(&bytes[i + 6 + n], crc);
     check_head(&bytes[i + 6], n, bytes[i + 1]);
-    i += burin::wire::kFrameOverhead + n;
+    i += wire::kFrameOverhead + n;
   }
   try {
-    const burin::McuRun run = burin::decode_frames(bytes, {"a", "b"}, "fuzz");
-    for (const burin::Mark& m : run.marks)
+    const burin::core::McuRun run = burin::core::decode_frames(bytes, {"a", "b"}, "fuzz");
+    for (const burin::core::Mark& m : run.marks)
       if (m.shape_index < 0 || m.shape_index > 1) __builtin_trap();
   } catch (const burin::InputError&) {
   }
@@ -58,32 +59,33 @@ int fuzz_frames(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > 0 && data[0] == burin::wire::kSync) return fuzz_frames(data, size);
+  if (size > 0 && data[0] == wire::kSync) return fuzz_frames(data, size);
   std::vector<double> storage(size / 8 + 1);  // 8-aligned, as the firmware's job buffer
   auto* b = reinterpret_cast<std::uint8_t*>(storage.data());
   std::memcpy(b, data, size);
-  if (size >= burin::kJobHeaderBytes) {
+  if (size >= burin::core::kJobHeaderBytes) {
     std::uint32_t total;
     std::memcpy(&total, b + 8, 4);
-    if (total >= burin::kJobHeaderBytes && total <= size) {
-      std::uint32_t crc = burin::crc32_update(0, b, 28);
-      crc = burin::crc32_update(crc, b + burin::kJobHeaderBytes, total - burin::kJobHeaderBytes);
+    if (total >= burin::core::kJobHeaderBytes && total <= size) {
+      std::uint32_t crc = burin::core::crc32_update(0, b, 28);
+      crc = burin::core::crc32_update(crc, b + burin::core::kJobHeaderBytes,
+                                      total - burin::core::kJobHeaderBytes);
       std::memcpy(b + 28, &crc, 4);
     }
   }
-  burin::JobHeader h;
-  if (burin::check_job(b, size, h) != burin::JobStatus::ok) return 0;
-  burin::JobShapes shapes(b, h);
-  burin::ShapeView v;
+  burin::core::JobHeader h;
+  if (burin::core::check_job(b, size, h) != burin::core::JobStatus::ok) return 0;
+  burin::core::JobShapes shapes(b, h);
+  burin::core::ShapeView v;
   std::uint32_t n = 0;
   while (shapes.next(v)) {
     ++n;
-    burin::EngineOptions eo;
+    burin::core::EngineOptions eo;
     eo.seeding = h.seeding;
-    (void)burin::engine_bytes_needed(v, eo);
+    (void)burin::core::engine_bytes_needed(v, eo);
     // The sizes section's caps, whatever their values, only lower the shape's bounds.
-    eo.sizes = burin::read_job_sizes(b, h, n - 1);
-    (void)burin::engine_bytes_needed(v, eo);
+    eo.sizes = burin::core::read_job_sizes(b, h, n - 1);
+    (void)burin::core::engine_bytes_needed(v, eo);
     // Every grid value, whatever its coding, is read: the sanitizers see any overrun.
     double sum = 0;
     for (std::size_t i = 0; i < v.width.size(); ++i)
@@ -96,10 +98,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (n != h.shape_count) __builtin_trap();  // check_job accepted what JobShapes cannot walk
   // The G-code section: accepted by check_job means readable, texts NUL-terminated inside.
-  burin::JobGcode g;
-  if ((h.sections & burin::kJobSectionGcode) && !burin::read_job_gcode(b, h, g)) __builtin_trap();
-  if (h.sections & burin::kJobSectionGcode)
+  burin::core::JobGcode g;
+  if ((h.sections & burin::core::kJobSectionGcode) && !burin::core::read_job_gcode(b, h, g))
+    __builtin_trap();
+  if (h.sections & burin::core::kJobSectionGcode)
     for (const char* t : {g.start, g.pen_down, g.pen_up, g.end})
-      if (std::strlen(t) >= burin::kJobMaxGcodeText) __builtin_trap();
+      if (std::strlen(t) >= burin::core::kJobMaxGcodeText) __builtin_trap();
   return 0;
 }

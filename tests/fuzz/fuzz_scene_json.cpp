@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    burin::parse_scene_json(text, "fuzz.json");
+    burin::core::parse_scene_json(text, "fuzz.json");
   } catch (const burin::InputError&) {
   }
   return 0;

@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    burin::parse_svg_scene(text, "fuzz.svg");
+    burin::core::parse_svg_scene(text, "fuzz.svg");
   } catch (const burin::InputError&) {
   }
   return 0;

@@ -14,17 +14,17 @@ namespace burin::test {
 using namespace burin::gcode;  // fixtures of the planner's tests
 
 // Rows of slanted tapered strokes across a box, alternating pens when two_pens.
-inline std::vector<Mark> hatching_marks(int rows, int per_row, double x0, double y0, double w,
-                                        double h, bool two_pens, std::uint64_t seed = 3) {
+inline std::vector<core::Mark> hatching_marks(int rows, int per_row, double x0, double y0, double w,
+                                              double h, bool two_pens, std::uint64_t seed = 3) {
   Lcg rng(seed);
-  std::vector<Mark> marks;
+  std::vector<core::Mark> marks;
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < per_row; ++c) {
       const double x = x0 + (c + 0.2 * rng.uniform()) * w / per_row;
       const double y = y0 + (r + 0.5) * h / rows;
       const double len = 0.7 * w / per_row;
-      Mark m = tapered_mark({x, y}, {x + len, y + 0.3 * len}, 0.2 + 1.2 * rng.uniform(), 24,
-                            0.5 * rng.uniform(), 1.5);
+      core::Mark m = tapered_mark({x, y}, {x + len, y + 0.3 * len}, 0.2 + 1.2 * rng.uniform(), 24,
+                                  0.5 * rng.uniform(), 1.5);
       m.pen = two_pens && (r + c) % 3 == 0 ? 2 : 1;
       m.shape = "test";
       marks.push_back(std::move(m));
@@ -33,7 +33,7 @@ inline std::vector<Mark> hatching_marks(int rows, int per_row, double x0, double
 }
 
 // Planned on the named sheet of the profile, where the marks are (no layout options).
-inline Plan plan_on(const std::vector<Mark>& marks, const MachineProfile& m,
+inline Plan plan_on(const std::vector<core::Mark>& marks, const MachineProfile& m,
                     const std::string& paper, const PlanOptions& options = PlanOptions{}) {
   Placement placement = unplaced(m, m.paper(paper));
   placement.ink = ink_box(marks);

@@ -38,9 +38,9 @@ inline std::vector<OrderItem> random_segments(std::size_t n, double w, double h,
 
 // A tapered mark: straight or bent spine, width rising from 0 to w_max and back to 0
 // (plateau > 1 flattens the middle: w = w_max * min(1, plateau * sin(pi t))).
-inline Mark tapered_mark(Vec2 from, Vec2 to, double w_max, int points, double bend = 0,
-                         double plateau = 1) {
-  Mark m;
+inline core::Mark tapered_mark(Vec2 from, Vec2 to, double w_max, int points, double bend = 0,
+                               double plateau = 1) {
+  core::Mark m;
   const Vec2 d = to - from;
   const Vec2 normal{-d.y / length(d), d.x / length(d)};
   for (int i = 0; i < points; ++i) {

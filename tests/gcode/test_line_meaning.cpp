@@ -11,6 +11,8 @@
 #include "burin/machine/output_line.hpp"
 #include "plan_fixtures.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

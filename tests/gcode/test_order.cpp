@@ -6,6 +6,8 @@
 #include "burin/gcode/order.hpp"
 #include "random_paths.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -10,6 +10,8 @@
 #include "burin/gcode/pass_core.hpp"
 #include "burin/gcode/passes.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -6,6 +6,8 @@
 #include "burin/gcode/passes.hpp"
 #include "random_paths.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -8,6 +8,8 @@
 #include "burin/gcode/plan.hpp"
 #include "plan_fixtures.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

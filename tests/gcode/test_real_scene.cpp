@@ -12,6 +12,8 @@
 #include "burin/gcode/writers.hpp"
 #include "program_reader.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -11,6 +11,8 @@
 #include "burin/core/tone.hpp"
 #include "burin/gcode/passes.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

@@ -19,6 +19,8 @@
 #include "program_reader.hpp"
 #include "random_paths.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

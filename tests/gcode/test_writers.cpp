@@ -13,6 +13,8 @@
 #include "plan_fixtures.hpp"
 #include "program_reader.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin::gcode {
 namespace {
 

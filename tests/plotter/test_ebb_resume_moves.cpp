@@ -16,6 +16,8 @@
 #include "burin/sim/ebb_isr.hpp"
 #include "burin/sim/emulator.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace {
 
 using namespace burin;

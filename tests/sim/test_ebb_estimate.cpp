@@ -19,6 +19,7 @@
 namespace {
 
 using namespace burin;
+using namespace burin::core;  // scenes, marks, fields and the engine
 using namespace burin::gcode;
 namespace ge = burin::gcode::ebb;
 

@@ -13,6 +13,7 @@
 namespace {
 
 using namespace burin;
+using namespace burin::core;  // scenes, marks, fields and the engine
 using namespace burin::gcode;
 using namespace burin::gcode::ebb;
 

@@ -14,6 +14,7 @@
 
 namespace burin::sim {
 
+using namespace burin::core;   // scenes, marks, fields and the engine
 using namespace burin::gcode;  // the planner and the writers
 namespace {
 

@@ -10,6 +10,8 @@
 
 #include "tone_support.hpp"
 
+using namespace burin::core;  // scenes, marks, fields and the engine
+
 namespace burin {
 namespace {
 

@@ -22,25 +22,25 @@ inline MachineProfile servo_profile() {
 }
 
 // Largest spacing among the cells that draw (width > 0), over every shape.
-inline double largest_drawn_spacing(const Scene& scene) {
+inline double largest_drawn_spacing(const core::Scene& scene) {
   double s = 0;
-  for (const HatchingShape& shape : scene.shapes)
+  for (const core::HatchingShape& shape : scene.shapes)
     for (std::size_t i = 0; i < shape.spacing.size(); ++i)
       if (shape.width.values[i] > 0) s = std::max(s, shape.spacing.values[i]);
   return s;
 }
 
 struct TonePlot {
-  Scene scene;
+  core::Scene scene;
   Plan plan;
   sim::TonePicture picture;  // the plot's raster, 10 px/mm
   double sigma = 1;          // mm, the metric's blur
 };
 
-inline TonePlot plot_scene(const Scene& scene) {
+inline TonePlot plot_scene(const core::Scene& scene) {
   TonePlot out;
   out.scene = scene;
-  const std::vector<Mark> marks = hatch_scene(out.scene, HatchOptions{});
+  const std::vector<core::Mark> marks = hatch_scene(out.scene, core::HatchOptions{});
   PlanOptions po;
   po.improve = false;  // ordering does not change the ink
   const MachineProfile profile = servo_profile();
@@ -52,7 +52,7 @@ inline TonePlot plot_scene(const Scene& scene) {
 }
 
 inline TonePlot plot_tone(const std::string& scene_json) {
-  return plot_scene(parse_scene_json(scene_json, "tone-test.json"));
+  return plot_scene(core::parse_scene_json(scene_json, "tone-test.json"));
 }
 
 }  // namespace burin::tone_test

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 class Carver {
  public:
@@ -53,4 +53,4 @@ class Carver {
   bool overflow_ = false;
 };
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

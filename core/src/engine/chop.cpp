@@ -25,7 +25,7 @@
 #include "engine_internal.hpp"
 #include "floor_int.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 // A gap as wide as the space between the marks reads as a break (a round nib's ends take w of
@@ -204,4 +204,4 @@ void Engine::emit_faded(std::size_t first, std::size_t last) {
   if (in && total > start + start_cap) emit_between(first, last, start + start_cap, total, true);
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -8,7 +8,7 @@
 
 #include "engine_internal.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 // A chord of length h across an arc of radius r lies h^2 / 8r inside it: 2.5 % of d_sep at
@@ -220,4 +220,4 @@ EngineStatus Engine::emit(std::size_t lo, std::size_t hi) {
   return EngineStatus::ok;
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -5,7 +5,7 @@
 #include "burin/core/dead_grid.hpp"
 #include "engine_internal.hpp"
 
-namespace burin {
+namespace burin::core {
 
 double engine_step(const ShapeView& shape, const EngineOptions& options) {
   if (options.step > 0) return options.step;
@@ -287,4 +287,4 @@ EngineRun run_engine(const ShapeView& shape, const EngineOptions& options, void*
   return result;
 }
 
-}  // namespace burin
+}  // namespace burin::core

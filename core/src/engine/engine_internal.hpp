@@ -13,7 +13,7 @@
 #include "occupancy.hpp"
 #include "segment_grid.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 // Capacities and sizes derived from the shape alone, before any memory exists.
 struct Plan {
@@ -208,4 +208,4 @@ class Engine {
 // The per-point capacity bound used by make_plan (exposed for tests of the bound).
 bool make_plan(const ShapeView& shape, const EngineOptions& options, Plan& plan);
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -2,7 +2,7 @@
 
 #include "burin/base/text_table.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 constexpr TextRow<EngineStatus> kTable[] = {
@@ -24,4 +24,4 @@ const char* describe(EngineStatus status) {
   return text_of(kTable, status, "unknown status");
 }
 
-}  // namespace burin
+}  // namespace burin::core

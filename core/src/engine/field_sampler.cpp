@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 bool tensor_direction(double xx, double xy, double yy, Vec2& dir) {
   const double half_diff = 0.5 * (xx - yy);
@@ -277,4 +277,4 @@ FieldSample FieldSampler::blend(Vec2 p, bool scalars, bool dir) const {
   return s;
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

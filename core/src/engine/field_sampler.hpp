@@ -8,7 +8,7 @@
 #include "burin/core/shape_view.hpp"
 #include "segment_grid.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 struct FieldSample {
   double width = 0;        // mm
@@ -82,4 +82,4 @@ class FieldSampler {
   int cols_ = 0, rows_ = 0;
 };
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

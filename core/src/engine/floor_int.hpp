@@ -3,7 +3,7 @@
 #pragma once
 #include <algorithm>
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 // floor() to int; clamping first keeps the conversion defined far off the grid.
 inline int floor_int(double v) {
@@ -18,4 +18,4 @@ inline int cell_index(double u, int n) {
   return static_cast<int>(std::clamp(u, 0.0, static_cast<double>(n - 1)));
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

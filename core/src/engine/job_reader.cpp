@@ -5,7 +5,7 @@
 
 #include "burin/core/job.hpp"
 
-namespace burin {
+namespace burin::core {
 
 namespace {
 constexpr const char* kDescriptions[] = {
@@ -393,4 +393,4 @@ bool JobShapes::next(ShapeView& shape) {
   return true;
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -5,7 +5,7 @@
 
 #include "floor_int.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 // Where p->q touches a->b: the parameter t along p->q (clamped to [0, 1]), or -1. Parallel
@@ -150,4 +150,4 @@ int MaskTest::crossings(Vec2 a, Vec2 b, double* ts) const {
   return overflow ? -1 : n;
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -13,7 +13,7 @@
 #include "burin/core/shape_view.hpp"
 #include "segment_grid.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 class MaskTest {
  public:
@@ -84,4 +84,4 @@ class MaskTest {
   int rows_ = 0;
 };
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

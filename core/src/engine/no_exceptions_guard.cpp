@@ -8,7 +8,7 @@
 #error "burin::core_engine must be compiled with -fno-rtti"
 #endif
 
-namespace burin::engine {
+namespace burin::core::engine {
 // Referenced by tests/core/test_engine_basics.cpp so the proof cannot be dropped from the link.
 extern const bool kBuiltWithoutExceptionsAndRtti = true;
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -5,7 +5,7 @@
 
 #include "floor_int.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 // Long runs mean fewer list steps; a cap keeps the whole-run test for our own streamline
@@ -219,4 +219,4 @@ bool Occupancy::at_least(Vec2 p, double dmin, const SegmentGrid* barriers, Vec2*
   return distance(p, at_least_radius(dmin), dmin, -1, 0, 0, barriers, witness) >= dmin;
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

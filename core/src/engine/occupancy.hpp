@@ -15,7 +15,7 @@
 #include "burin/base/vec2.hpp"
 #include "segment_grid.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 constexpr double kEpsilon = 0.001;  // paper 6.2.2
 
@@ -94,4 +94,4 @@ class Occupancy {
   std::int32_t forward_ = 0, backward_ = 0, peak_line_ = 0;
 };
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -6,7 +6,7 @@
 
 #include "engine_internal.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 Vec2 perp(Vec2 v) {
@@ -195,4 +195,4 @@ void Engine::push_neighbour_candidates(std::size_t lo, std::size_t hi) {
   }
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

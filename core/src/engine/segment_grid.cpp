@@ -4,7 +4,7 @@
 
 #include "burin/core/dead_grid.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 constexpr int kFar = -4;  // a cell no bin is near (bins start at 0)
@@ -122,4 +122,4 @@ bool SegmentGrid::blocked(Vec2 p, Vec2 q) const {
   });
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

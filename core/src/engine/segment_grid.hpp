@@ -11,7 +11,7 @@
 #include "burin/base/vec2.hpp"
 #include "floor_int.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 struct Segment {
   Vec2 a, b;
@@ -146,4 +146,4 @@ class SegmentGrid {
   std::size_t entry_capacity_ = 0, entries_ = 0;
 };
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

@@ -6,7 +6,7 @@
 
 #include "engine_internal.hpp"
 
-namespace burin::engine {
+namespace burin::core::engine {
 
 namespace {
 Vec2 perp(Vec2 v) {
@@ -306,4 +306,4 @@ void Engine::add_secondary_candidates(Vec2 q, const Known& k) {
   }
 }
 
-}  // namespace burin::engine
+}  // namespace burin::core::engine

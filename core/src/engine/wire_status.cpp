@@ -1,7 +1,7 @@
 // Descriptions of the firmware's end-of-job status (stable numbers, burin/core/wire.hpp).
 #include "burin/core/wire.hpp"
 
-namespace burin::wire {
+namespace burin::core::wire {
 
 const char* describe(FirmwareStatus status) {
   switch (status) {
@@ -33,4 +33,4 @@ const char* describe(GcodeStatus status) {
   return "unknown G-code status";
 }
 
-}  // namespace burin::wire
+}  // namespace burin::core::wire

@@ -5,7 +5,7 @@
 #pragma once
 #include <cstddef>
 
-namespace burin {
+namespace burin::core {
 
 class ArenaBuffer {
  public:
@@ -27,4 +27,4 @@ class ArenaBuffer {
   bool mapped_ = false;  // from mmap (else operator new)
 };
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 #pragma once
 #include <cstdint>
 
-namespace burin {
+namespace burin::core {
 
 enum BarrierFlag : std::uint8_t {
   kSplitsWidth = 1,      // the width field is sampled from the point's own side only
@@ -27,4 +27,4 @@ struct BarrierRole {
 };
 static_assert(sizeof(BarrierRole) == 16);
 
-}  // namespace burin
+}  // namespace burin::core

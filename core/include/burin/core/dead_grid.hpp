@@ -7,7 +7,7 @@
 #include <cmath>
 #include "burin/base/vec2.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Calls visit(col, row) for each grid cell the segment a-b rasterizes to (cells outside the
 // grid are skipped; a cell may be visited twice in a row only if the segment is shorter than
@@ -36,4 +36,4 @@ void dda_cells(Vec2 a, Vec2 b, const BBox& bbox, int cols, int rows, Visit&& vis
   emit(bx, by);  // the capping step, at most one cell width
 }
 
-}  // namespace burin
+}  // namespace burin::core

@@ -9,7 +9,7 @@
 #include "burin/core/seeding.hpp"
 #include "burin/core/shape_view.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Capacities of the engine's fixed structures, each a cap on the bound make_plan derives from
 // the shape (0 = that bound). A run whose every high-water mark stays within these caps takes
@@ -82,4 +82,4 @@ EngineRun run_engine(const ShapeView& shape, const EngineOptions& options, void*
 // smallest spacing value of the field.
 double engine_step(const ShapeView& shape, const EngineOptions& options);
 
-}  // namespace burin
+}  // namespace burin::core

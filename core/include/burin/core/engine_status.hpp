@@ -3,7 +3,7 @@
 #pragma once
 #include <cstdint>
 
-namespace burin {
+namespace burin::core {
 
 enum class EngineStatus : std::uint8_t {
   ok = 0,
@@ -21,4 +21,4 @@ enum class EngineStatus : std::uint8_t {
 // Human-readable description, never null ("unknown status" for numbers not in the table).
 const char* describe(EngineStatus status);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/core/laplacian.hpp"
 #include "burin/core/scene.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // ---- tensors (Eq. 1) ----
 Tensor tensor_of(Vec2 direction);      // unit structure tensor; (0,0) gives the default
@@ -139,4 +139,4 @@ double blend_falloff(double d, double radius);
 // ---- 5.2 multi-dir ----
 LaplaceResult apply_multi_dir(HatchingShape& shape, const std::vector<Polyline>& guides);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 #include "burin/base/geometry.hpp"
 #include "burin/core/tensor.hpp"
 
-namespace burin {
+namespace burin::core {
 
 template <class T>
 struct Grid {
@@ -29,4 +29,4 @@ struct Grid {
 using ScalarGrid = Grid<double>;
 using TensorGrid = Grid<Tensor>;
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/seeding.hpp"
 
-namespace burin {
+namespace burin::core {
 
 struct HatchOptions {
   Seeding seeding = Seeding::neighbour;  // the best-measured one is the default
@@ -38,4 +38,4 @@ using HatchProgress = std::function<void(std::size_t shapes_done, std::size_t ma
 std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options,
                               HatchStats* stats = nullptr, const HatchProgress& progress = {});
 
-}  // namespace burin
+}  // namespace burin::core

@@ -45,7 +45,7 @@
 #include "burin/core/seeding.hpp"
 #include "burin/core/shape_view.hpp"
 
-namespace burin {
+namespace burin::core {
 
 constexpr std::uint32_t kJobMagic = 0x424f4a42u;  // "BJOB" read as a little-endian u32
 constexpr std::uint16_t kJobVersion = 2;          // 2: coded grids (version 1: f64 grids only)
@@ -187,4 +187,4 @@ class JobShapes {
   std::uint8_t grids_;
 };
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 #include "burin/core/job.hpp"
 #include "burin/core/scene.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // The job bytes for every shape of the scene, with `options` applied (the step each shape will
 // use is written as its step). Throws std::runtime_error naming the shape if one is invalid or
@@ -16,4 +16,4 @@ namespace burin {
 std::vector<std::uint8_t> pack_job(const Scene& scene, const HatchOptions& options,
                                    const JobGcode* gcode = nullptr);
 
-}  // namespace burin
+}  // namespace burin::core

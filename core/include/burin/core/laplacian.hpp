@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace burin {
+namespace burin::core {
 
 // Role of a cell in the system (stable numbers: stored in the cache key).
 enum class LaplaceRole : std::uint8_t {
@@ -37,4 +37,4 @@ struct LaplaceCacheStats {
 LaplaceCacheStats laplacian_cache_stats();
 void clear_laplacian_cache();
 
-}  // namespace burin
+}  // namespace burin::core

@@ -5,7 +5,7 @@
 
 #include "burin/core/mark_view.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Host-side owned mark (downstream of the engine, where allocation is fine).
 struct Mark {
@@ -18,4 +18,4 @@ struct Mark {
 // An owned copy of a mark the engine hands to a sink (host side: it allocates).
 Mark owned_mark(const MarkView& view);
 
-}  // namespace burin
+}  // namespace burin::core

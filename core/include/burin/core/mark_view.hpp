@@ -3,7 +3,7 @@
 #pragma once
 #include <cstddef>
 
-namespace burin {
+namespace burin::core {
 
 struct MarkPoint {
   double x = 0;      // mm, scene coordinates
@@ -26,4 +26,4 @@ struct MarkSink {
   void* context = nullptr;
 };
 
-}  // namespace burin
+}  // namespace burin::core

@@ -12,7 +12,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/svg_import.hpp"
 
-namespace burin {
+namespace burin::core {
 
 void write_marks_json(std::ostream& out, const std::vector<Mark>& marks);
 
@@ -39,4 +39,4 @@ void write_marks_svg(std::ostream& out, const std::vector<Mark>& marks, const Sc
 // forward then right side back; tips of zero width meet in a point (the visible taper).
 Polyline mark_outline(const Mark& mark);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 
 #include "burin/base/geometry.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Why `curve` cannot be a closed mask curve ("" when it can): fewer than 3 distinct points,
 // zero area, or crossing itself. The closing edge is implicit; a repeated first point is fine.
@@ -64,4 +64,4 @@ class PaintedRegion {
 // Area (mm^2) of the even-odd region of non-crossing closed curves.
 double mask_area(const std::vector<Polyline>& mask);
 
-}  // namespace burin
+}  // namespace burin::core

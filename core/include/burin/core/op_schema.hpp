@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
-namespace burin {
+namespace burin::core {
 struct HatchingShape;
 }
 
-namespace burin::ops {
+namespace burin::core::ops {
 
 class OpReader;
 struct OpContext;
@@ -79,4 +79,4 @@ std::string field_kind_text(const FieldSpec& f);
 // The field tables of docs/operations.md (markdown, one table per op).
 std::string op_fields_markdown();
 
-}  // namespace burin::ops
+}  // namespace burin::core::ops

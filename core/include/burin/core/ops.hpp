@@ -7,7 +7,7 @@
 
 #include "burin/core/scene.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Applies ops (a JSON array) in order to `base`, which the scene loader built from the shape's
 // own keys. Returns the resulting shapes: one, or 1 + n for a crosshatch op. `file` and
@@ -21,4 +21,4 @@ std::vector<HatchingShape> replay_ops(HatchingShape base, const nlohmann::json& 
 // case the shape needs no "mask" of its own.
 bool ops_create_shape(const nlohmann::json& ops);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -7,7 +7,7 @@
 #include "burin/core/barrier_role.hpp"
 #include "burin/core/grid.hpp"
 
-namespace burin {
+namespace burin::core {
 
 struct HatchingShape {
   std::string name;
@@ -68,4 +68,4 @@ struct Scene {
 // Precondition: every mask is valid (the loaders check it).
 void resolve_occlusion(Scene& scene);
 
-}  // namespace burin
+}  // namespace burin::core

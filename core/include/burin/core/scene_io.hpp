@@ -6,7 +6,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/svg_import.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Dispatches on the extension: .svg -> import_svg_scene, .png/.jpg/.jpeg -> picture_scene()
 // (tone_target.hpp, A4 and a 0.3 mm nib), anything else -> load_scene_json.
@@ -17,4 +17,4 @@ Scene load_scene_json(const std::string& path);
 Scene parse_scene_json(const std::string& text, const std::string& source_name);
 Scene import_svg_scene(const std::string& path);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -2,8 +2,8 @@
 // and the job format (burin/core/job.hpp) name it.
 #pragma once
 
-namespace burin {
+namespace burin::core {
 
 enum class Seeding { grid, line, neighbour };
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/core/barrier_role.hpp"
 #include "burin/core/tensor.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Choppiness above this would ask for marks a tenth of their continuous length and shorter.
 constexpr double kMaxChoppiness = 0.9;
@@ -95,4 +95,4 @@ struct ShapeView {
   }
 };
 
-}  // namespace burin
+}  // namespace burin::core

@@ -9,7 +9,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/shape_view.hpp"
 
-namespace burin {
+namespace burin::core {
 
 class HostShapeView {
  public:
@@ -35,4 +35,4 @@ EngineRun run_engine(const HatchingShape& shape, const EngineOptions& options, v
                      std::size_t arena_bytes, const MarkSink& sink);
 double engine_step(const HatchingShape& shape, const EngineOptions& options);
 
-}  // namespace burin
+}  // namespace burin::core

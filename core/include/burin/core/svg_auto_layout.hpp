@@ -7,7 +7,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/svg_import.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // `scene` as parse_svg_auto read it from `svg_text`: shape_ids holds the id of the element each
 // shape (then each pen line) was drawn from, found by its name (the element's label, else its
@@ -15,4 +15,4 @@ namespace burin {
 SvgLayout svg_auto_layout(const std::string& svg_text, const std::string& source_name,
                           const Scene& scene);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -9,7 +9,7 @@
 
 #include "burin/core/scene.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // How a drawing is read: burin layers (docs/inkscape.md), or any drawing as it is painted
 // (docs/any-drawing.md: fills become hatching shapes with their tone, strokes pen lines).
@@ -69,4 +69,4 @@ Scene parse_svg_auto(const std::string& svg_text, const std::string& source_name
 // Scene JSON written for people: objects indented, each point list on one line.
 void write_scene_json(std::ostream& out, const nlohmann::json& scene);
 
-}  // namespace burin
+}  // namespace burin::core

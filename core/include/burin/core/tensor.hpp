@@ -1,7 +1,7 @@
 // The direction field's value type (paper Section 3), freestanding: the engine reads it.
 #pragma once
 
-namespace burin {
+namespace burin::core {
 
 // Structure tensor [xx xy; xy yy] of a direction v = (x, y): xx = x^2, xy = x*y, yy = y^2 (Eq. 1).
 struct Tensor {
@@ -9,4 +9,4 @@ struct Tensor {
   constexpr bool operator==(const Tensor&) const = default;
 };
 
-}  // namespace burin
+}  // namespace burin::core

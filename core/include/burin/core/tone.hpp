@@ -5,7 +5,7 @@
 // 1 = full ink. Pure functions, no heap, no exceptions.
 #pragma once
 
-namespace burin::tone {
+namespace burin::core::tone {
 
 // The pen as the planner draws with it.
 struct Pen {
@@ -66,4 +66,4 @@ int layers_for(double tone, const Settings& settings);
 // The settings' defaults filled in (width, max_width, spacing, min/max spacing from the nib).
 Settings resolved(const Settings& settings);
 
-}  // namespace burin::tone
+}  // namespace burin::core::tone

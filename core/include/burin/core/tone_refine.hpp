@@ -6,7 +6,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/tone.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // layers[k]'s spacing scaled per cell by (ink its marks lay down) / wanted[k] (the coverage the
 // model gives that layer), both blurred over 1.5 x its largest drawing spacing; `rounds` times.
@@ -15,4 +15,4 @@ void refine_tone_spacing(std::vector<HatchingShape>& layers,
                          const tone::Settings& settings, double canvas_w, double canvas_h,
                          int rounds);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -10,7 +10,7 @@
 #include "burin/core/scene.hpp"
 #include "burin/core/tone.hpp"
 
-namespace burin {
+namespace burin::core {
 
 // Reads a PNG (Cairo) or JPEG (libjpeg-turbo) by its first bytes; darkness 0 white .. 1 black.
 // Throws std::runtime_error naming the file and what was wrong.
@@ -53,9 +53,9 @@ std::vector<HatchingShape> apply_tone(const HatchingShape& shape, const ToneTarg
 // turned 90 degrees, mixed into each cell's direction by its coherence.
 void direction_from_tone(HatchingShape& shape, const ToneTarget& target, double sigma_mm);
 
-}  // namespace burin
+}  // namespace burin::core
 
-namespace burin {
+namespace burin::core {
 
 // `burin hatch photo.png`: the picture as a scene of its own, one shape whose mask is the
 // picture's rectangle fitted (aspect kept, centred) into the canvas inside the margin, with a
@@ -72,4 +72,4 @@ bool is_picture_path(const std::string& path);  // .png, .jpg, .jpeg (any case)
 // Throws InputError naming the file when it cannot be read as a picture.
 Scene picture_scene(const std::string& path, const PictureOptions& options);
 
-}  // namespace burin
+}  // namespace burin::core

@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace burin::wire {
+namespace burin::core::wire {
 
 constexpr std::uint8_t kSync = 0xa5;
 constexpr std::size_t kFrameOverhead = 10;  // sync, type, length, CRC
@@ -68,4 +68,4 @@ inline std::uint32_t get_u32(const std::uint8_t* p) {
          std::uint32_t(p[3]) << 24;
 }
 
-}  // namespace burin::wire
+}  // namespace burin::core::wire

@@ -10,7 +10,7 @@
 #include "burin/core/mark.hpp"
 #include "burin/core/wire.hpp"
 
-namespace burin {
+namespace burin::core {
 
 struct McuShapeResult {
   EngineStatus status = EngineStatus::ok;
@@ -49,4 +49,4 @@ McuRun decode_frames(const std::vector<std::uint8_t>& bytes,
 std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
                                          const std::string& source);
 
-}  // namespace burin
+}  // namespace burin::core

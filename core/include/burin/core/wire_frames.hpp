@@ -11,7 +11,7 @@
 
 #include "burin/core/wire.hpp"
 
-namespace burin::wire {
+namespace burin::core::wire {
 
 enum class FieldType : std::uint8_t { u8, u16, u32 };
 
@@ -175,4 +175,4 @@ inline void decode_head(const FrameLayout& f, const std::uint8_t* p, std::uint32
   }
 }
 
-}  // namespace burin::wire
+}  // namespace burin::core::wire

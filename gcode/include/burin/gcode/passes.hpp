@@ -20,10 +20,10 @@ double pass_offset(int k, int n, double max_width, double nib_width);  // mm, si
 
 // One pen-down polyline per chain, in drawing order. A mark with one point gives one
 // single-point path (a dot).
-std::vector<Polyline> mark_passes(const Mark& mark, double nib_width, int passes_option);
+std::vector<Polyline> mark_passes(const core::Mark& mark, double nib_width, int passes_option);
 
 // The same passes before chaining: (pass index k, drawn stretch), in pass order.
-std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double nib_width,
+std::vector<std::pair<int, Polyline>> mark_pass_pieces(const core::Mark& mark, double nib_width,
                                                        int passes_option);
 
 // Polyline offset by `offset` mm along the left normals (per-vertex offsets), with the offset

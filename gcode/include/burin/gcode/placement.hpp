@@ -83,8 +83,9 @@ std::string placement_summary(const Placement& placement);
 std::string placement_hint(const Placement& placement, const MachineProfile& machine);
 
 // Bounding box of the marks' outlines (spine points +- half width), scene mm.
-BBox ink_box(const std::vector<Mark>& marks);
+BBox ink_box(const std::vector<core::Mark>& marks);
 // The marks moved onto the sheet: points through apply(), widths times scale.
-std::vector<Mark> placed_marks(const std::vector<Mark>& marks, const Placement& placement);
+std::vector<core::Mark> placed_marks(const std::vector<core::Mark>& marks,
+                                     const Placement& placement);
 
 }  // namespace burin::gcode

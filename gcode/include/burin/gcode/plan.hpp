@@ -25,11 +25,11 @@ inline constexpr double kMaxPassPoints = 5e6;
 // Plans every mark (marks[i] -> PenPath.mark == i). Pens are plotted in ascending order.
 // The marks are first moved onto the sheet by `placement` (place_drawing(), placement.hpp);
 // without one they stay where they are on the machine's default paper.
-Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
+Plan plan_marks(const std::vector<core::Mark>& marks, const MachineProfile& machine,
                 const PlanOptions& options);
 // Both throw InputError (naming the shape, without a file) when the passes would exceed
 // kMaxPassPoints; nothing has been planned then.
-Plan plan_marks(const std::vector<Mark>& marks, const MachineProfile& machine,
+Plan plan_marks(const std::vector<core::Mark>& marks, const MachineProfile& machine,
                 const PlanOptions& options, const Placement& placement);
 
 // Plot time in seconds: acceleration-aware trapezoid model (GRBL-like junction speeds from
