@@ -14,8 +14,7 @@ void set_grid(HatchingShape& shape, const GridChoice& grid, double canvas_w, dou
     shape.cols = grid.cols;
     shape.rows = grid.rows;
   } else {
-    // Paper 3: a shape filling a square canvas gets a 50 x 50 grid.
-    set_resolution_by_cell(shape, std::max(canvas_w, canvas_h) / 50.0);
+    set_resolution_by_cell(shape, default_cell_mm(canvas_w, canvas_h));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "burin/core/barrier_role.hpp"
+#include "burin/core/fields.hpp"
 #include "burin/core/tone.hpp"
 #include "burin/core/tone_target.hpp"
 #include "ops_handlers.hpp"
@@ -21,6 +22,9 @@ constexpr double kMinSpacing = ops::kMinSpacing;
 // one home for them, which the registry reads rather than restates.
 const tone::Settings kTone{};
 const ToneOptions kToneOptions{};
+// The create ops' cell fallback is a rule, not a constant; its text names fields.hpp's number.
+#define BURIN_CELL_FALLBACK "max(canvas)/50"
+static_assert(kDefaultCellsAcrossCanvas == 50, "update BURIN_CELL_FALLBACK with the constant");
 
 std::vector<OpSpec> make_registry() {
   return {
@@ -50,8 +54,8 @@ std::vector<OpSpec> make_registry() {
         {.key = "cell",
          .kind = K::number,
          .lo = 1e-3,
-         .fallback = "max(canvas)/50",
-         .help = "cell size, mm (default canvas/50)"}},
+         .fallback = BURIN_CELL_FALLBACK,
+         .help = "cell size, mm (default " BURIN_CELL_FALLBACK ")"}},
        "burin shape create_from_strokes s.json --name hill --stroke \"10,10 90,20\" "
        "--stroke \"10,60 90,50\" --spacing 1.5 --widths 0.2,0.8",
        create_from_strokes_op},
@@ -73,8 +77,8 @@ std::vector<OpSpec> make_registry() {
         {.key = "cell",
          .kind = K::number,
          .lo = 1e-3,
-         .fallback = "max(canvas)/50",
-         .help = "cell size, mm (default canvas/50)"}},
+         .fallback = BURIN_CELL_FALLBACK,
+         .help = "cell size, mm (default " BURIN_CELL_FALLBACK ")"}},
        "burin shape create_from_curve s.json --name blob --curve \"10,10 80,15 60,70\" "
        "--spacing 2 --width 0.4",
        create_from_curve_op},

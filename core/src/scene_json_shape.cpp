@@ -21,9 +21,8 @@ BBox read_bbox(const json& v, const At& at) {
   return b;
 }
 
-// Paper Section 3: a shape filling a square canvas gets 50 x 50 cells.
 std::pair<int, int> default_resolution(const BBox& b, const Scene& scene) {
-  double cell = std::max(scene.canvas_width, scene.canvas_height) / 50.0;
+  double cell = default_cell_mm(scene.canvas_width, scene.canvas_height);
   // A bbox far larger than the canvas gets coarser cells, not more than kMaxGridCells of them.
   const double natural = std::ceil(b.width() / cell) * std::ceil(b.height() / cell);
   if (natural > kMaxGridCells) cell *= std::sqrt(natural / kMaxGridCells) * (1 + 1e-9);

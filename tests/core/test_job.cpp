@@ -273,6 +273,17 @@ void expect_same_grids(const ShapeView& v, const HatchingShape& s) {
   }
 }
 
+// The job's first shape reads back with s's grids, bit for bit.
+void expect_job_holds_the_grids(const std::vector<std::uint8_t>& bytes, const HatchingShape& s) {
+  Aligned job(bytes);
+  JobHeader h;
+  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
+  JobShapes shapes(job.data(), h);
+  ShapeView v;
+  ASSERT_TRUE(shapes.next(v));
+  expect_same_grids(v, s);
+}
+
 // The 50 mm test shape: decimal widths and tensors go as i32, the constant spacing once; the
 // job is 40% of what f64 grids take, and reads back bit for bit.
 TEST(Job, DecimalAndUniformGridsAreCodedCompactlyAndExactly) {
@@ -293,13 +304,7 @@ TEST(Job, DecimalAndUniformGridsAreCodedCompactlyAndExactly) {
     EXPECT_EQ(bytes[at[g]], std::uint8_t(coding[g])) << g;
     EXPECT_EQ(bytes[at[g] + 1], decimals[g]) << g;
   }
-  Aligned job(bytes);
-  JobHeader h;
-  ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
-  JobShapes shapes(job.data(), h);
-  ShapeView v;
-  ASSERT_TRUE(shapes.next(v));
-  expect_same_grids(v, s);
+  expect_job_holds_the_grids(bytes, s);
 }
 
 // Computed fields (a shape with ops): no decimals, but few distinct doubles. A palette holds
@@ -335,15 +340,10 @@ TEST(Job, RepeatingComputedGridsGoAsPalettesExactly) {
   EXPECT_EQ(bytes[xx], std::uint8_t(GridCoding::palette16));
   // Far less than the five grids as doubles would take.
   EXPECT_LT(bytes.size(), 5 * 8 * cells / 2);
+  expect_job_holds_the_grids(bytes, s);
   Aligned job(bytes);
   JobHeader h;
   ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok);
-  {
-    JobShapes shapes(job.data(), h);
-    ShapeView v;
-    ASSERT_TRUE(shapes.next(v));
-    expect_same_grids(v, s);
-  }
   expect_same_marks(hatch_scene(one, {}), hatch_job(job.data(), h));
 
   // Damage: an index past the palette, an empty palette, a u8 palette over 256 entries.
@@ -411,14 +411,8 @@ TEST(Job, RandomGridsRoundTripBitForBit) {
     const std::uint8_t c = bytes[kJobHeaderBytes + kJobRecordHeaderBytes + 8];
     ASSERT_LE(c, 4);
     ++coded[c];
-    Aligned job(bytes);
-    JobHeader h;
-    ASSERT_EQ(check_job(job.data(), job.size, h), JobStatus::ok) << trial;
-    JobShapes shapes(job.data(), h);
-    ShapeView v;
-    ASSERT_TRUE(shapes.next(v));
     SCOPED_TRACE(trial);
-    expect_same_grids(v, s);
+    expect_job_holds_the_grids(bytes, s);
   }
   for (int c = 0; c < 3; ++c)
     EXPECT_GT(coded[c], 20u) << "f64, uniform, dec32: " << coded[0] << " " << coded[1] << " "

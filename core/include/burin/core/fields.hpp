@@ -26,6 +26,12 @@ TensorChannels split_channels(const TensorGrid& g);
 void join_channels(const TensorChannels& ch, TensorGrid& g);
 
 // ---- grid helpers ----
+// Paper Section 3: a shape filling a square canvas gets 50 x 50 cells; without a cell size a new
+// shape's cells are the canvas's longer side over this.
+inline constexpr int kDefaultCellsAcrossCanvas = 50;
+inline double default_cell_mm(double canvas_w, double canvas_h) {
+  return (canvas_w > canvas_h ? canvas_w : canvas_h) / kDefaultCellsAcrossCanvas;
+}
 // The most cells a field grid made by set_resolution_by_cell has along one side.
 inline constexpr int kMaxFieldCellsPerSide = 1024;
 // Grid of a given cell size over `bbox` (at least 1 x 1, at most kMaxFieldCellsPerSide a side).
