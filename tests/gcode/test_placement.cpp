@@ -8,6 +8,7 @@
 #include "burin/base/error.hpp"
 #include "burin/gcode/placement.hpp"
 #include "burin/gcode/plan.hpp"
+#include "burin/gcode/dialect_writer.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
 #include "plan_fixtures.hpp"
@@ -39,10 +40,6 @@ Extent drawn_extent(const std::vector<OutputLine>& lines, const MachineProfile& 
   return e;
 }
 
-std::vector<OutputLine> write(const Plan& plan, const MachineProfile& m) {
-  return m.dialect == Dialect::hpgl ? write_hpgl(plan, m) : write_gcode(plan, m);
-}
-
 // Straight marks of one width between random points of a box: their outline's box and their
 // spines' box share a centre, so "ink centre" means the same thing to burin and to the test.
 std::vector<Mark> random_strokes(test::Lcg& rng, BBox box, int n, double width) {
@@ -70,7 +67,7 @@ Plan placed_plan(const std::vector<Mark>& marks, const MachineProfile& m, const 
 
 std::string refusal(const Plan& plan, const MachineProfile& m) {
   try {
-    write(plan, m);
+    write_job(plan, m);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -88,7 +85,7 @@ TEST(Placement, LandscapeDrawingOnPortraitA4PlotsUnderAuto) {
     EXPECT_TRUE(plan.placement.turned_to_fit) << m->name;
     EXPECT_EQ(plan.placement.rotate, 90);
     EXPECT_NE(placement_summary(plan.placement).find("turned 90 degrees"), std::string::npos);
-    const Extent e = drawn_extent(write(plan, *m), *m);
+    const Extent e = drawn_extent(write_job(plan, *m), *m);
     const double unit = m->dialect == Dialect::hpgl ? kHpglUnitsPerMm : 1;
     if (m->dialect == Dialect::grbl) {
       // Top-left origin, y down: the sheet is 0..210 x 0..297 mm; the drawing's long side runs
@@ -193,7 +190,7 @@ TEST(Placement, CentredInkSitsOnTheSheetCentreForEveryDialectAndOrigin) {
       o.centre = Centring::ink;
       o.rotate = trial % 4 * 90;
       const Plan plan = placed_plan(marks, m, o, canvas);
-      const Extent e = drawn_extent(write(plan, m), m);
+      const Extent e = drawn_extent(write_job(plan, m), m);
       const Vec2 want = sheet_centre_in_machine(m, m.paper(paper));
       const double tolerance = 0.5 * (m.dialect == Dialect::hpgl ? kHpglUnitsPerMm : 1);
       EXPECT_NEAR(e.centre().x, want.x, tolerance) << m.name << " " << paper << " " << trial;
@@ -230,7 +227,7 @@ TEST(Placement, RotateTurnsCounterClockwiseOnTheSheet) {
     o.paper = m == &hp ? "A4-landscape" : "A4";
     const Plan plan = placed_plan({right}, *m, o, {100, 100});
     std::vector<std::string> text;
-    for (const OutputLine& l : write(plan, *m)) text.push_back(l.text);
+    for (const OutputLine& l : write_job(plan, *m)) text.push_back(l.text);
     const test::ReadProgram r = m == &hp ? test::read_hpgl(text) : test::read_gcode(text, *m);
     ASSERT_EQ(r.segments.size(), 1u) << m->name;
     const Vec2 d = r.segments[0].b - r.segments[0].a;

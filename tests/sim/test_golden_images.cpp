@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "burin/gcode/plan.hpp"
+#include "burin/gcode/dialect_writer.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
 #include "burin/sim/interpret.hpp"
@@ -55,7 +56,7 @@ std::string program_text(const std::vector<OutputLine>& lines) {
 }
 
 Raster through_machine(const Plan& plan, const MachineProfile& m) {
-  const auto lines = m.dialect == Dialect::hpgl ? write_hpgl(plan, m) : write_gcode(plan, m);
+  const auto lines = write_job(plan, m);
   const Interpretation run = interpret_program(program_text(lines), m);
   EXPECT_EQ(run.error_line, 0) << run.error_text;
   Raster raster(m, "", RasterOptions{10, false});
