@@ -100,9 +100,12 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
                                std::to_string(bytes >> 20) + " MiB for the engine");
     }
     MarkSink sink{&collect, &marks};
+    const std::size_t first = marks.size();
     const EngineRun run = run_engine(shape, eo, arena.data(), bytes, sink);
     if (run.status != EngineStatus::ok)
       throw std::runtime_error(shape_label(shape, i) + ": " + describe(run.status));
+    for (std::size_t m = first; m < marks.size(); ++m)
+      marks[m].passes_follow_width = shape.passes_follow_width;
     total.marks += run.marks;
     total.points += run.points;
     total.arena_bytes = std::max(total.arena_bytes, bytes);

@@ -19,10 +19,13 @@ double drawn_width(double w, double w_max, const Pen& pen) {
   for (int k = 0; k < n; ++k) {
     double offset = 0, f = 0;
     const bool centre = k == (n - 1) / 2;
-    pass_core::pass_point(pass_core::pass_offset(k, n, w_max, nib), w, centre, nib, offset, f);
+    if (pen.follow_width)
+      pass_core::follow_point(k, n, w, nib, offset, f);
+    else
+      pass_core::pass_point(pass_core::pass_offset(k, n, w_max, nib), w, centre, nib, offset, f);
     // The planner's clip tolerance (pass_core::clip_pass): passes exactly touching the outline
-    // are drawn.
-    if (centre ? !(f > 1e-12) : f < -1e-12) continue;
+    // are drawn, a follow-width pass only beyond its threshold.
+    if ((centre || pen.follow_width) ? !(f > 1e-12) : f < -1e-12) continue;
     const double a = offset - nib / 2, b = offset + nib / 2;
     covered += std::max(0.0, b - std::max(a, hi));
     hi = std::max(hi, b);

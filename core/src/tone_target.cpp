@@ -42,7 +42,12 @@ std::vector<HatchingShape> apply_tone(const HatchingShape& input, const ToneTarg
     resample_fields(shape, cols, rows);
   }
   if (options.image_direction) direction_from_tone(shape, target, options.direction_sigma);
-  const tone::Settings settings = tone::resolved(options.settings);
+  // The planner draws a tone shape's passes following the local width (docs/planning.md,
+  // "Passes that follow the width"), so the ink follows the width along each mark; the model
+  // (refinement included) counts the ink so drawn.
+  shape.passes_follow_width = true;
+  tone::Settings settings = tone::resolved(options.settings);
+  settings.pen.follow_width = true;
   const std::vector<double> tones = tone_on_grid(shape, target);
   int layers = 0;
   for (double t : tones) layers = std::max(layers, tone::layers_for(t, settings));

@@ -31,8 +31,8 @@ struct Piece {
   double o0 = 0, o1 = 0;
 };
 
-// Pass at nominal offset `o` clipped to where the width covers it.
-std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib) {
+// One pass (pass_core::pass_place()) clipped to where the width covers it.
+std::vector<Piece> clip_pass(const Spine& sp, const pass_core::PassPlace& place, double nib) {
   const std::size_t n = sp.p.size();
   std::vector<double> offsets(n), f(n), seg(n), arc(n);
   Polyline q(n), dir(n);
@@ -47,7 +47,7 @@ std::vector<Piece> clip_pass(const Spine& sp, double o, bool centre, double nib)
     if (cur.points.empty() || distance(cur.points.back(), v) > 1e-9) cur.points.push_back(v);
     cur.s1 = s, cur.o1 = off;
   };
-  pass_core::clip_pass(sp.p.data(), sp.w.data(), sp.s.data(), n, o, centre, nib,
+  pass_core::clip_pass(sp.p.data(), sp.w.data(), sp.s.data(), n, place, nib,
                        {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}},
                        add, close);
   return pieces;
@@ -75,12 +75,11 @@ Polyline offset_polyline(const Polyline& spine, const std::vector<double>& offse
 namespace {
 // Pieces in pass order (one side of the mark to the other).
 std::vector<Piece> all_pieces(const Spine& sp, double w_max, double nib, int passes_option,
-                              std::vector<int>* pass_of_piece) {
+                              bool follow_width, std::vector<int>* pass_of_piece) {
   const int n = pass_count(w_max, nib, passes_option);
-  const int centre = (n - 1) / 2;
   std::vector<Piece> pieces;
   for (int k = 0; k < n; ++k)
-    for (Piece& p : clip_pass(sp, pass_offset(k, n, w_max, nib), k == centre, nib)) {
+    for (Piece& p : clip_pass(sp, pass_core::pass_place(k, n, w_max, nib, follow_width), nib)) {
       pieces.push_back(std::move(p));
       if (pass_of_piece) pass_of_piece->push_back(k);
     }
@@ -96,7 +95,8 @@ std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double 
   const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
   if (!(w_max > 0)) return {{0, sp.p}};
   std::vector<int> pass;
-  std::vector<Piece> pieces = all_pieces(sp, w_max, nib, passes_option, &pass);
+  std::vector<Piece> pieces =
+      all_pieces(sp, w_max, nib, passes_option, mark.passes_follow_width, &pass);
   for (std::size_t i = 0; i < pieces.size(); ++i)
     out.push_back({pass[i], std::move(pieces[i].points)});
   return out;
@@ -125,7 +125,8 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
   // Sized to pass_core's bounds, so no pass can overflow.
   pass_core::chain_passes(
       view, w_max, nib, passes_option,
-      {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}}, pp, sink);
+      {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}}, pp, sink,
+      mark.passes_follow_width);
   return out;
 }
 

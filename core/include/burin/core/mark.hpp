@@ -13,6 +13,9 @@ struct Mark {
   int shape_index = 0;
   int pen = 1;
   std::vector<MarkPoint> points;
+  // The planner's passes follow the local width, not the widest point (docs/planning.md,
+  // "Passes that follow the width"): set on the marks of tone shapes (docs/tone.md).
+  bool passes_follow_width = false;
 };
 
 // An owned copy of a mark the engine hands to a sink (host side: it allocates).

@@ -31,6 +31,9 @@ struct HatchingShape {
                          // it); -1: a layer of its own
   bool occludes = true;  // false: sits on top without knocking out what is below (a veil)
   double halo = 0;       // mm of paper kept between this shape's outline and the marks below
+  // Its marks' passes follow the local width (Mark::passes_follow_width): tone shapes, whose
+  // width carries the tone along each mark (docs/tone.md).
+  bool passes_follow_width = false;
   // Cell geometry helpers.
   double cell_w() const { return bbox.width() / cols; }
   double cell_h() const { return bbox.height() / rows; }

@@ -11,11 +11,15 @@ namespace burin::tone {
 struct Pen {
   double nib = 0.3;  // mm, the profile's nib width
   int passes = 0;    // the planner's passes option: 0 = auto (enough passes to fill the width)
+  // The passes follow the local width (as the planner draws tone shapes, docs/planning.md
+  // "Passes that follow the width"), not the mark's widest point.
+  bool follow_width = false;
 };
 
 // Width (mm) of ink across a mark that is w wide at this point and w_max at its widest, drawn
 // by the pen's passes: the union of the nib-wide passes drawn there. At least the nib wherever
-// w > 0 (the centre pass), 0 where w <= 0, a step function of w when w_max spans several passes.
+// w > 0 (the centre pass), 0 where w <= 0, a step function of w when w_max spans several passes
+// — unless the passes follow the width: then max(w, nib) with enough passes.
 double drawn_width(double w, double w_max, const Pen& pen);
 
 // Measured packing of the engine's marks: one layer of marks at nominal spacing s covers as

@@ -134,23 +134,43 @@ struct PassScratch {
   OffsetScratch offset;
 };
 
-// The pass at nominal offset o clipped to where the width covers it, as drawn stretches:
-// add(point, arc length, offset) appends to the current stretch, close() ends it (it may be
-// called with an empty stretch).
+// Where one pass runs: at nominal offset o from the mark's widest point (docs/planning.md,
+// "Width by passes"), or, with `follow`, as pass k of n following the local width
+// (follow_point(), "Passes that follow the width").
+struct PassPlace {
+  double o = 0;
+  bool centre = false;
+  bool follow = false;
+  int k = 0, n = 1;
+};
+
+// The pass clipped to where the width covers it, as drawn stretches: add(point, arc length,
+// offset) appends to the current stretch, close() ends it (it may be called with an empty
+// stretch).
 template <class Add, class Close>
-void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, double o,
-               bool centre, double nib, PassScratch scratch, Add&& add, Close&& close) {
+void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n,
+               const PassPlace& place, double nib, PassScratch scratch, Add&& add, Close&& close) {
   double* offsets = scratch.offsets;
   double* f = scratch.f;
-  for (std::size_t i = 0; i < n; ++i) pass_point(o, w[i], centre, nib, offsets[i], f[i]);
+  const bool centre = place.centre;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (place.follow)
+      follow_point(place.k, place.n, w[i], nib, offsets[i], f[i]);
+    else
+      pass_point(place.o, w[i], centre, nib, offsets[i], f[i]);
+  }
   Vec2* q = scratch.q;
   offset_polyline(p, offsets, n, q, scratch.offset);
   const double eps = 1e-12;
+  // The centre pass draws a segment if either end has width; a follow-width pass only where the
+  // width exceeds its threshold (where it only just reaches it, the pass would lie under its
+  // neighbours); others where f >= 0 (touching the outline counts).
+  auto inside = [&](double fa, double fb, double fv) {
+    return centre ? (fa > eps || fb > eps) : place.follow ? fv > eps : fv >= -eps;
+  };
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double fa = f[i], fb = f[i + 1];
-    // The centre pass draws a segment if either end has width; others need f >= 0.
-    const bool in_a = centre ? (fa > eps || fb > eps) : fa >= -eps;
-    const bool in_b = centre ? (fa > eps || fb > eps) : fb >= -eps;
+    const bool in_a = inside(fa, fb, fa), in_b = inside(fa, fb, fb);
     const double oa = offsets[i], ob = offsets[i + 1];
     if (in_a && in_b) {
       add(q[i], s[i], oa);
@@ -170,6 +190,25 @@ void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, d
     }
   }
   close();
+}
+
+// The pass at nominal offset o (from the widest point).
+template <class Add, class Close>
+void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, double o,
+               bool centre, double nib, PassScratch scratch, Add&& add, Close&& close) {
+  PassPlace place;
+  place.o = o, place.centre = centre;
+  clip_pass(p, w, s, n, place, nib, scratch, add, close);
+}
+
+// Pass k of n of a mark w_max wide at its widest, placed the default way or following the
+// local width.
+inline PassPlace pass_place(int k, int n, double w_max, double nib, bool follow_width) {
+  PassPlace place;
+  place.o = follow_width ? 0.0 : pass_offset(k, n, w_max, nib);
+  place.centre = k == (n - 1) / 2;
+  place.follow = follow_width, place.k = k, place.n = n;
+  return place;
 }
 
 // A cleaned spine (clean_spine()): n points, widths (mm) and arc lengths (mm).
@@ -299,16 +338,17 @@ struct Chain {
 // Every pass of a mark, clipped and chained into the sink: the one loop the host planner and
 // the firmware share. False when a pass overflowed `pp` (that pass and the rest are not drawn);
 // buffers of pass_core's bounds (2 (n - 1) points, n - 1 stretches) never overflow.
+// `follow_width`: the passes follow the local width (follow_point()), as tone shapes ask.
 template <class Sink>
 bool chain_passes(const SpineView& sp, double w_max, double nib, int passes_option,
-                  PassScratch scratch, PassPieces& pp, Sink& sink) {
+                  PassScratch scratch, PassPieces& pp, Sink& sink, bool follow_width = false) {
   Chain chain;
   const int passes = pass_count(w_max, nib, passes_option);
   for (int k = 0; k < passes; ++k) {
     pp.clear();
     clip_pass(
-        sp.p, sp.w, sp.s, sp.n, pass_offset(k, passes, w_max, nib), k == (passes - 1) / 2, nib,
-        scratch, [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
+        sp.p, sp.w, sp.s, sp.n, pass_place(k, passes, w_max, nib, follow_width), nib, scratch,
+        [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
     if (pp.overflow) return false;
     chain.pass(sp, pp, w_max, nib, sink);
   }
