@@ -18,7 +18,7 @@ double drawn_width(double w, double w_max, const Pen& pen) {
   double covered = 0, hi = -1e300;
   for (int k = 0; k < n; ++k) {
     double offset = 0, f = 0;
-    const bool centre = k == (n - 1) / 2;
+    const bool centre = pen.follow_width ? k == 0 : k == (n - 1) / 2;
     if (pen.follow_width)
       pass_core::follow_point(k, n, w, nib, offset, f);
     else

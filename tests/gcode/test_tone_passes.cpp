@@ -61,5 +61,51 @@ TEST(TonePasses, ModelDrawnWidthMatchesThePlannedPasses) {
   }
 }
 
+// Passes that follow the local width (docs/planning.md, tone shapes): along a mark whose width
+// ramps from 0 to w_max, the ink across is max(w, nib) everywhere (no steps), the model says
+// the same, no more passes cross a cut than the fewest nib-wide passes that can cover the local
+// width, and the mark is still one pen-down path.
+TEST(TonePasses, PassesThatFollowTheWidthInkTheLocalWidth) {
+  for (double nib : {0.3, 0.5}) {
+    for (double w_max : {0.25, 0.8, 1.2, 1.9, 3.1}) {
+      Mark m;
+      m.passes_follow_width = true;
+      const double length = 40;
+      for (int i = 0; i <= 400; ++i) m.points.push_back({length * i / 400, 10, w_max * i / 400});
+      const auto pieces = mark_pass_pieces(m, nib, 0);
+      const tone::Pen pen{nib, 0, true};
+      int compared = 0;
+      for (double x = 0.013; x < length - 0.05; x += 0.0917, ++compared) {
+        const double w = w_max * x / length;
+        const double ink = ink_across(pieces, x, nib);
+        // Offsets are linear between spine points, the kink where w = nib within one segment.
+        const double tolerance = std::abs(w - nib) < w_max / 200 ? 0.01 : 1e-6;
+        EXPECT_NEAR(ink, std::max(w, nib), tolerance)
+            << "nib " << nib << " w_max " << w_max << " x " << x;
+        EXPECT_NEAR(tone::drawn_width(w, w_max, pen), std::max(w, nib), 1e-9) << w;
+        int crossing = 0;
+        for (const auto& piece : pieces)
+          for (std::size_t i = 0; i + 1 < piece.second.size(); ++i)
+            crossing += piece.second[i].x <= x && x < piece.second[i + 1].x;
+        const int fewest = std::max(1, int(std::ceil(w / nib - 1e-9)));
+        EXPECT_LE(crossing, fewest) << "nib " << nib << " w_max " << w_max << " w " << w;
+      }
+      EXPECT_GT(compared, 400);
+      EXPECT_EQ(mark_passes(m, nib, 0).size(), 1u) << "nib " << nib << " w_max " << w_max;
+    }
+  }
+}
+
+// The same mark without the flag keeps the widest-point passes: between steps the ink stays
+// below the width (the reason tone shapes follow the width, docs/tone.md).
+TEST(TonePasses, WidestPointPassesInkLessThanTheWidthBetweenSteps) {
+  Mark m;
+  for (int i = 0; i <= 400; ++i) m.points.push_back({40.0 * i / 400, 10, 1.2 * i / 400});
+  const double nib = 0.3, x = 30, w = 1.2 * x / 40;  // 0.9 mm wide, 4 passes at the widest
+  EXPECT_LT(ink_across(mark_pass_pieces(m, nib, 0), x, nib), w - 0.1);
+  m.passes_follow_width = true;
+  EXPECT_NEAR(ink_across(mark_pass_pieces(m, nib, 0), x, nib), w, 1e-6);
+}
+
 }  // namespace
 }  // namespace burin::gcode

@@ -77,9 +77,9 @@ RampFigures ramp_figures(const char* drive) {
 }
 
 // Each drive of docs/tone.md ("The inverse") on the ramp. Targets: MAE <= 0.03 and the plotted
-// tone monotone along the ramp (rho >= 0.99); figures in docs/tone.md, "Measurements". The width
-// and both drives miss the MAE target (measured 0.0653 and 0.0462, too dark; rho 1.000): their
-// thresholds hold the figures reached, so that a regression shows.
+// tone monotone along the ramp (rho >= 0.99), held for every drive; figures in docs/tone.md,
+// "Measurements". The width and both drives meet them since tone shapes' passes follow the
+// local width (they were 0.0653 and 0.0462 with passes from the widest point).
 struct Drive {
   const char* name;
   double max_mae, min_rho;
@@ -95,9 +95,24 @@ TEST_P(ToneRamp, RampAcrossA4IsMatchedAndMonotone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Drives, ToneRamp,
-                         ::testing::Values(Drive{"spacing", 0.03, 0.99}, Drive{"width", 0.07, 0.99},
-                                           Drive{"both", 0.05, 0.99}),
+                         ::testing::Values(Drive{"spacing", 0.03, 0.99}, Drive{"width", 0.03, 0.99},
+                                           Drive{"both", 0.03, 0.99}),
                          [](const auto& p) { return std::string(p.param.name); });
+
+// The planner draws a tone shape's passes following the local width (docs/planning.md), and
+// only a tone shape's: the marks of every layer carry the flag, a plain shape's marks do not.
+TEST(Tone, OnlyToneShapesPassesFollowTheWidth) {
+  const std::string plain =
+      R"({"burin":1,"canvas":{"width":100,"height":100},"shapes":[{"name":"p","mask":[[[10,10],[90,10],[90,90],[10,90]]],"width":0.6,"spacing":2,"direction":30)";
+  const std::vector<Mark> toned =
+      hatch_scene(parse_scene_json(plain + R"(,"ops":[{"op":"tone","value":0.6}]}]})", "t.json"),
+                  HatchOptions{});
+  const std::vector<Mark> untoned = hatch_scene(parse_scene_json(plain + "}]}", "p.json"), {});
+  ASSERT_FALSE(toned.empty());
+  ASSERT_FALSE(untoned.empty());
+  for (const Mark& m : toned) EXPECT_TRUE(m.passes_follow_width) << m.shape;
+  for (const Mark& m : untoned) EXPECT_FALSE(m.passes_follow_width) << m.shape;
+}
 
 // Constant patches across the tone range, one to four layers: the plotted mean tone against the
 // target (the calibration of the model's packing, docs/tone.md).

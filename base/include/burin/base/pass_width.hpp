@@ -35,33 +35,22 @@ inline void pass_point(double o, double w, bool centre, double nib, double& offs
 }
 
 // Passes that follow the local width (docs/planning.md, "Passes that follow the width"; tone
-// shapes): pass k of n sits at u_k (w - nib), u_k = (k - (n-1)/2) / (n-1), so the outer passes'
-// ink edges meet the mark's edges wherever it is wider than the nib, and pass k is drawn only
-// where the local width w exceeds follow_threshold(k, n, nib): the centre pass wherever w > 0,
-// the outer two where w > nib, each other pass where the gap between the two passes around it
-// (a bisection of the index range) would be wider than the nib. So every gap between drawn
-// neighbours stays at most a nib and the ink across the mark is max(w, nib) where w > 0.
-inline double follow_fraction(int k, int n) {
-  return n <= 1 ? 0.0 : (k - (n - 1) / 2.0) / (n - 1);
-}
-
+// shapes). Where the mark is w wide, with D = max(0, w - nib): pass 0 runs along one edge (ink
+// edge on the mark's edge, offset -D/2) wherever w > 0 — on the spine where w <= nib; pass n-1
+// along the other edge (+D/2) where w > nib; pass k in between at -D/2 + k nib where w > (k+1)
+// nib, so it comes out from under pass n-1 and the passes tile the width edge to edge. The ink
+// across is max(w, nib) wherever w > 0, and no more passes are drawn there than ceil(w / nib),
+// the fewest nib-wide passes that can cover w. Offsets grow with k wherever a pass is drawn.
 inline double follow_threshold(int k, int n, double nib) {
-  const int centre = (n - 1) / 2;
-  if (k == centre) return 0;
-  if (k == 0 || k == n - 1) return nib;
-  int lo = k < centre ? 0 : centre, hi = k < centre ? centre : n - 1;
-  for (;;) {
-    const int mid = (lo + hi) / 2;
-    // Interval [lo, hi] is split at mid once its gap (hi - lo) / (n - 1) (w - nib) > nib.
-    if (k == mid) return nib + nib * (n - 1) / double(hi - lo);
-    (k < mid ? hi : lo) = mid;
-  }
+  if (k == 0) return 0;
+  return k == n - 1 ? nib : (k + 1) * nib;
 }
 
-// The spine point of follow-width pass k where the mark is w wide: its offset, and the margin
-// f = w - threshold (drawn where f > 0).
+// The spine point of follow-width pass k of n where the mark is w wide: its offset, and the
+// margin f = w - threshold (drawn where f > 0).
 inline void follow_point(int k, int n, double w, double nib, double& offset, double& f) {
-  offset = follow_fraction(k, n) * std::max(0.0, w - nib);
+  const double half = n <= 1 ? 0.0 : 0.5 * std::max(0.0, w - nib);
+  offset = k == 0 ? -half : k == n - 1 ? half : -half + k * nib;
   f = w - follow_threshold(k, n, nib);
 }
 

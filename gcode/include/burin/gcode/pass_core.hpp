@@ -206,7 +206,8 @@ void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, d
 inline PassPlace pass_place(int k, int n, double w_max, double nib, bool follow_width) {
   PassPlace place;
   place.o = follow_width ? 0.0 : pass_offset(k, n, w_max, nib);
-  place.centre = k == (n - 1) / 2;
+  // Following the width, pass 0 is the one drawn wherever the mark has width.
+  place.centre = follow_width ? k == 0 : k == (n - 1) / 2;
   place.follow = follow_width, place.k = k, place.n = n;
   return place;
 }
