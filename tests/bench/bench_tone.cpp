@@ -3,10 +3,14 @@
 // skimage's camera.png (python3-skimage, CC0) enlarged bilinearly to 1000 x 1000.
 // Counters: marks, pen-up mm after ordering (travel_mm) and with plain greedy nearest neighbour
 // (greedy_travel_mm), travel_ratio = travel_mm / greedy_travel_mm.
+// BM_ToneHatchAndPlan/D/T: hatching + planning of the loaded scene (direction D: 0 kept, 1 from
+// the image; tone drive T: 0 spacing, 1 width, 2 both). BM_TonePictureToPlan/T also times the
+// load: the picture sampled into the fields and the refinement's engine runs (docs/tone.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 #include "burin/core/hatch.hpp"
@@ -44,32 +48,74 @@ MachineProfile profile() {
                               "/configs/machines/generic-grbl-servo.toml");
 }
 
-void BM_ToneHatchAndPlan(benchmark::State& state) {
-  const bool image_direction = state.range(0) != 0;
+PictureOptions picture_options(bool image_direction, std::int64_t drive) {
   PictureOptions o;
   o.image_direction = image_direction;
-  const Scene scene = picture_scene(big_picture(), o);  // sampled once, not timed
-  const MachineProfile m = profile();
-  double travel = 0, greedy = 0;
-  std::size_t marks_n = 0;
-  for (auto _ : state) {
-    const std::vector<Mark> marks = hatch_scene(scene, HatchOptions{});
-    const Plan plan = plan_marks(marks, m, PlanOptions{});
-    benchmark::DoNotOptimize(plan.paths.data());
-    travel = plan.stats.pen_up_mm;
-    marks_n = marks.size();
-    state.PauseTiming();
-    PlanOptions g;
-    g.improve = false;
-    greedy = plan_marks(marks, m, g).stats.pen_up_mm;
-    state.ResumeTiming();
-  }
-  state.counters["marks"] = double(marks_n);
-  state.counters["travel_mm"] = travel;
-  state.counters["greedy_travel_mm"] = greedy;
-  state.counters["travel_ratio"] = greedy > 0 ? travel / greedy : 0;
+  o.settings.drive = drive == 1   ? tone::Drive::width
+                     : drive == 2 ? tone::Drive::both
+                                  : tone::Drive::spacing;
+  return o;
 }
-BENCHMARK(BM_ToneHatchAndPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// One timed run: hatch and plan `scene`; the greedy baseline is planned outside the timing.
+struct Figures {
+  double travel = 0, greedy = 0;
+  std::size_t marks = 0;
+};
+void hatch_and_plan(benchmark::State& state, const Scene& scene, const MachineProfile& m,
+                    Figures& f) {
+  const std::vector<Mark> marks = hatch_scene(scene, HatchOptions{});
+  const Plan plan = plan_marks(marks, m, PlanOptions{});
+  benchmark::DoNotOptimize(plan.paths.data());
+  f.travel = plan.stats.pen_up_mm;
+  f.marks = marks.size();
+  state.PauseTiming();
+  PlanOptions g;
+  g.improve = false;
+  f.greedy = plan_marks(marks, m, g).stats.pen_up_mm;
+  state.ResumeTiming();
+}
+
+void report(benchmark::State& state, const Figures& f) {
+  state.counters["marks"] = double(f.marks);
+  state.counters["travel_mm"] = f.travel;
+  state.counters["greedy_travel_mm"] = f.greedy;
+  state.counters["travel_ratio"] = f.greedy > 0 ? f.travel / f.greedy : 0;
+}
+
+void BM_ToneHatchAndPlan(benchmark::State& state) {
+  const std::string picture = big_picture();
+  // Sampled (and refined) once, not timed.
+  const Scene scene = picture_scene(picture, picture_options(state.range(0) != 0, state.range(1)));
+  const MachineProfile m = profile();
+  Figures f;
+  for (auto _ : state) hatch_and_plan(state, scene, m, f);
+  report(state, f);
+}
+BENCHMARK(BM_ToneHatchAndPlan)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+void BM_TonePictureToPlan(benchmark::State& state) {
+  const std::string picture = big_picture();  // written once, not timed
+  const MachineProfile m = profile();
+  Figures f;
+  for (auto _ : state) {
+    const Scene scene = picture_scene(picture, picture_options(false, state.range(0)));
+    hatch_and_plan(state, scene, m, f);
+  }
+  report(state, f);
+}
+BENCHMARK(BM_TonePictureToPlan)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace burin

@@ -136,12 +136,14 @@ TEST(Tone, ConstantPatchesHaveTheirTone) {
 // Real photographs shipped by Debian (python3-skimage's sample data; scripts/install-deps.sh):
 // camera (CC0, Lav Varshney), astronaut (NASA, public domain), coffee (CC0, Rachel Michetti) and
 // rocket (SpaceX, public domain; a JPEG), each fitted onto A4 by burin's picture path.
-// Thresholds: the target is 0.05 each, met by all four; each test holds its photograph near the
-// figure measured (camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; docs/tone.md,
-// "Measurements") so that a regression shows.
+// Thresholds: the target is 0.05 each, met by all four with every drive; each test holds its
+// photograph near the figure measured (docs/tone.md, "Measurements") so that a regression
+// shows. Spacing drive: camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; width:
+// 0.0210, 0.0261, 0.0182, 0.0051; both: 0.0150, 0.0190, 0.0171, 0.0107.
 struct Photo {
   const char* file;
   double max_mae;
+  tone::Drive drive = tone::Drive::spacing;
 };
 class TonePhoto : public ::testing::TestWithParam<Photo> {};
 
@@ -149,24 +151,41 @@ TEST_P(TonePhoto, PlotMatchesThePicture) {
   const std::string path =
       std::string("/usr/lib/python3/dist-packages/skimage/data/") + GetParam().file;
   ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing: run scripts/install-deps.sh";
-  const Scene scene = picture_scene(path, PictureOptions{});
+  PictureOptions options;
+  options.settings.drive = GetParam().drive;
+  const Scene scene = picture_scene(path, options);
   const auto plot = tone_test::plot_scene(scene);
   const HatchingShape& shape = plot.scene.shapes.front();
   const auto tgt = sim::target_picture(load_grey_image(path), shape.bbox, plot.picture.width,
                                        plot.picture.height, 10);
   const sim::ToneError e = sim::tone_error(plot.picture, tgt, shape.bbox, plot.sigma);
-  std::printf("%s: sigma %.2f mm, MAE %.4f (mean plot %.3f, target %.3f), %zu marks\n",
-              GetParam().file, plot.sigma, e.mae, e.mean_plot, e.mean_target,
-              plot.plan.paths.size());
+  const tone::Drive d = GetParam().drive;
+  std::printf("%s, %s drive: sigma %.2f mm, MAE %.4f (mean plot %.3f, target %.3f), %zu paths\n",
+              GetParam().file,
+              d == tone::Drive::width  ? "width"
+              : d == tone::Drive::both ? "both"
+                                       : "spacing",
+              plot.sigma, e.mae, e.mean_plot, e.mean_target, plot.plan.paths.size());
   EXPECT_LE(e.mae, GetParam().max_mae);
 }
 
 INSTANTIATE_TEST_SUITE_P(Debian, TonePhoto,
                          ::testing::Values(Photo{"camera.png", 0.015}, Photo{"astronaut.png", 0.02},
-                                           Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035}),
+                                           Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035},
+                                           Photo{"camera.png", 0.025, tone::Drive::width},
+                                           Photo{"astronaut.png", 0.03, tone::Drive::width},
+                                           Photo{"coffee.png", 0.023, tone::Drive::width},
+                                           Photo{"rocket.jpg", 0.01, tone::Drive::width},
+                                           Photo{"camera.png", 0.02, tone::Drive::both},
+                                           Photo{"astronaut.png", 0.024, tone::Drive::both},
+                                           Photo{"coffee.png", 0.022, tone::Drive::both},
+                                           Photo{"rocket.jpg", 0.015, tone::Drive::both}),
                          [](const auto& p) {
                            std::string n = p.param.file;
-                           return n.substr(0, n.find('.'));
+                           const tone::Drive d = p.param.drive;
+                           return n.substr(0, n.find('.')) + (d == tone::Drive::width  ? "_width"
+                                                              : d == tone::Drive::both ? "_both"
+                                                                                       : "");
                          });
 
 }  // namespace
