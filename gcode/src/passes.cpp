@@ -24,9 +24,11 @@ Spine clean_spine(const Mark& mark) {
   return sp;
 }
 
-// A drawn stretch of one pass: points plus the spine arc length and offset at its two ends.
+// A drawn stretch of one pass: points with the spine arc length at each, plus the arc length
+// and offset at its two ends.
 struct Piece {
   Polyline points;
+  std::vector<double> s;
   double s0 = 0, s1 = 0;
   double o0 = 0, o1 = 0;
 };
@@ -44,7 +46,8 @@ std::vector<Piece> clip_pass(const Spine& sp, const pass_core::PassPlace& place,
   };
   auto add = [&](Vec2 v, double s, double off) {
     if (cur.points.empty()) cur.s0 = s, cur.o0 = off;
-    if (cur.points.empty() || distance(cur.points.back(), v) > 1e-9) cur.points.push_back(v);
+    if (cur.points.empty() || distance(cur.points.back(), v) > 1e-9)
+      cur.points.push_back(v), cur.s.push_back(s);
     cur.s1 = s, cur.o1 = off;
   };
   pass_core::clip_pass(sp.p.data(), sp.w.data(), sp.s.data(), n, place, nib,
@@ -102,6 +105,105 @@ std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double 
   return out;
 }
 
+namespace {
+
+// Piece p cut at arc length `at` (strictly inside it): the part before, then the part after.
+std::pair<Piece, Piece> cut_piece(const Piece& p, double at) {
+  std::size_t i = 0;
+  while (i + 2 < p.s.size() && p.s[i + 1] <= at) ++i;
+  const double t = (at - p.s[i]) / (p.s[i + 1] - p.s[i]);
+  const Vec2 v = lerp(p.points[i], p.points[i + 1], std::clamp(t, 0.0, 1.0));
+  Piece a, b;
+  a.points.assign(p.points.begin(), p.points.begin() + long(i) + 1);
+  a.s.assign(p.s.begin(), p.s.begin() + long(i) + 1);
+  a.points.push_back(v), a.s.push_back(at);
+  b.points = {v}, b.s = {at};
+  b.points.insert(b.points.end(), p.points.begin() + long(i) + 1, p.points.end());
+  b.s.insert(b.s.end(), p.s.begin() + long(i) + 1, p.s.end());
+  a.s0 = p.s0, a.s1 = at, b.s0 = at, b.s1 = p.s1;
+  return {a, b};
+}
+
+// Follow-width passes in sweep order: along the mark, each wide stretch (where the last pass,
+// the other edge, is drawn) gets all its passes before the pen moves on — pass 0 across it,
+// the last pass back, the passes between it to and fro. Pass-by-pass order (pass 0 along the
+// whole mark, then each other pass back along it) hops over every narrow stretch instead; the
+// cheaper of the two is drawn (mark_passes()).
+std::vector<Piece> sweep_pieces(const Spine& sp, double w_max, double nib, int passes_option) {
+  const int n = pass_count(w_max, nib, passes_option);
+  std::vector<std::vector<Piece>> by_pass(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k)
+    by_pass[std::size_t(k)] = clip_pass(sp, pass_core::pass_place(k, n, w_max, nib, true), nib);
+  const std::vector<Piece>& wide = by_pass.back();
+  std::vector<char> done(wide.size(), 0);
+  std::vector<Piece> out;
+  auto stretch = [&](std::size_t j) {  // the wide stretch j's passes after pass 0
+    done[j] = 1;
+    out.push_back(wide[j]);
+    for (int k = 1; k + 1 < n; ++k) {
+      std::vector<const Piece*> in;
+      for (const Piece& p : by_pass[std::size_t(k)])
+        if (p.s0 >= wide[j].s0 - 1e-9 && p.s1 <= wide[j].s1 + 1e-9) in.push_back(&p);
+      if (k % 2 == 0) std::reverse(in.begin(), in.end());
+      for (const Piece* p : in) out.push_back(*p);
+    }
+  };
+  for (const Piece& p0 : by_pass.front()) {
+    Piece rest = p0;
+    for (std::size_t j = 0; j < wide.size(); ++j)
+      for (double at : {wide[j].s0, wide[j].s1})
+        if (at > rest.s0 + 1e-9 && at < rest.s1 - 1e-9) {
+          auto [head, tail] = cut_piece(rest, at);
+          out.push_back(std::move(head));
+          if (at == wide[j].s1 && !done[j]) stretch(j);
+          rest = std::move(tail);
+        }
+    out.push_back(rest);
+    for (std::size_t j = 0; j < wide.size(); ++j)  // a stretch ending with pass 0
+      if (!done[j] && wide[j].s1 <= rest.s1 + 1e-9) stretch(j);
+  }
+  for (std::size_t j = 0; j < wide.size(); ++j)
+    if (!done[j]) stretch(j);
+  return out;
+}
+
+// Pen travel (down and up) of drawing `paths` one after the other.
+double motion_mm(const std::vector<Polyline>& paths) {
+  double mm = 0;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t j = 1; j < paths[i].size(); ++j) mm += distance(paths[i][j - 1], paths[i][j]);
+    if (i > 0) mm += distance(paths[i - 1].back(), paths[i].front());
+  }
+  return mm;
+}
+
+struct PolylineSink {
+  std::vector<Polyline>& out;
+  void begin() { out.emplace_back(); }
+  void point(Vec2 v) { out.back().push_back(v); }
+  void end() {}
+};
+
+// The sweep order chained as chain_passes() chains passes: each piece oriented toward where
+// the chain stopped, joined while the move stays inside the mark.
+std::vector<Polyline> chain_sweep(const Spine& sp, double w_max, double nib, int passes_option) {
+  const pass_core::SpineView view{sp.p.data(), sp.w.data(), sp.s.data(), sp.p.size()};
+  std::vector<Polyline> out;
+  PolylineSink sink{out};
+  pass_core::Chain chain;
+  for (Piece& p : sweep_pieces(sp, w_max, nib, passes_option)) {
+    if (p.points.size() < 2) continue;
+    pass_core::Piece one{0, p.points.size(), p.s0, p.s1};
+    pass_core::PassPieces pp{p.points.data(), p.points.size(), &one, 1};
+    pp.point_count = p.points.size(), pp.piece_count = 1;
+    chain.pass(view, pp, w_max, nib, sink);
+  }
+  chain.finish(sink);
+  return out;
+}
+
+}  // namespace
+
 std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_option) {
   std::vector<Polyline> out;
   const Spine sp = clean_spine(mark);
@@ -116,17 +218,16 @@ std::vector<Polyline> mark_passes(const Mark& mark, double nib, int passes_optio
   std::vector<pass_core::Piece> pieces(n);
   pass_core::PassPieces pp{points.data(), points.size(), pieces.data(), pieces.size()};
   const pass_core::SpineView view{sp.p.data(), sp.w.data(), sp.s.data(), n};
-  struct Sink {
-    std::vector<Polyline>& out;
-    void begin() { out.emplace_back(); }
-    void point(Vec2 v) { out.back().push_back(v); }
-    void end() {}
-  } sink{out};
+  PolylineSink sink{out};
   // Sized to pass_core's bounds, so no pass can overflow.
   pass_core::chain_passes(
       view, w_max, nib, passes_option,
       {offsets.data(), f.data(), q.data(), {dir.data(), seg.data(), arc.data()}}, pp, sink,
       mark.passes_follow_width);
+  if (mark.passes_follow_width && pass_count(w_max, nib, passes_option) > 1) {
+    std::vector<Polyline> sweep = chain_sweep(sp, w_max, nib, passes_option);
+    if (motion_mm(sweep) < motion_mm(out)) return sweep;
+  }
   return out;
 }
 

@@ -96,6 +96,44 @@ TEST(TonePasses, PassesThatFollowTheWidthInkTheLocalWidth) {
   }
 }
 
+double length_mm(const Polyline& p) {
+  double mm = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) mm += distance(p[i - 1], p[i]);
+  return mm;
+}
+
+// A follow-width mark 100 mm long, wide (two passes) in three 10 mm stretches, straight or
+// bent along a 50 mm radius: each stretch's passes are drawn before the pen moves on
+// (docs/planning.md), not pass 0 along the whole mark and then the other edge's pieces all the
+// way back. Straight, both are one pen-down path, but the way back retraces the whole mark:
+// 191 mm of pen travel against 162. Bent, the way back cannot stay down across the narrow
+// stretches: 88 mm of hops against 46. Every piece of every pass is still drawn.
+TEST(TonePasses, FollowWidthPassesAreDrawnStretchByStretch) {
+  for (bool bent : {false, true}) {
+    Mark m;
+    m.passes_follow_width = true;
+    for (int i = 0; i <= 1000; ++i) {
+      const double x = 0.1 * i, a = x / 100 * 3.0;
+      const bool wide = (x >= 10 && x <= 20) || (x >= 40 && x <= 50) || (x >= 70 && x <= 80);
+      const double px = bent ? 50 * std::sin(a) : x, py = bent ? 60 - 50 * std::cos(a) : 10;
+      m.points.push_back({px, py, wide ? 0.6 : 0.2});
+    }
+    const double nib = 0.3;
+    const std::vector<Polyline> paths = mark_passes(m, nib, 0);
+    double drawn = 0, inked = 0, hops = 0;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      drawn += length_mm(paths[i]);
+      if (i > 0) hops += distance(paths[i - 1].back(), paths[i].front());
+    }
+    for (const auto& piece : mark_pass_pieces(m, nib, 0)) inked += length_mm(piece.second);
+    EXPECT_GE(drawn, inked - 1e-6) << bent;
+    if (bent)
+      EXPECT_LT(hops, 60.0);
+    else
+      EXPECT_LT(drawn + hops, 175.0);
+  }
+}
+
 // The same mark without the flag keeps the widest-point passes: between steps the ink stays
 // below the width (the reason tone shapes follow the width, docs/tone.md).
 TEST(TonePasses, WidestPointPassesInkLessThanTheWidthBetweenSteps) {
