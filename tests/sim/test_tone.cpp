@@ -139,7 +139,7 @@ TEST(Tone, ConstantPatchesHaveTheirTone) {
 // Thresholds: the target is 0.05 each, met by all four with every drive; each test holds its
 // photograph near the figure measured (docs/tone.md, "Measurements") so that a regression
 // shows. Spacing drive: camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; width:
-// 0.0210, 0.0261, 0.0182, 0.0051; both: 0.0150, 0.0190, 0.0171, 0.0107.
+// 0.0151, 0.0219, 0.0161, 0.0055; both: 0.0141, 0.0182, 0.0160, 0.0104.
 struct Photo {
   const char* file;
   double max_mae;
@@ -172,13 +172,13 @@ TEST_P(TonePhoto, PlotMatchesThePicture) {
 INSTANTIATE_TEST_SUITE_P(Debian, TonePhoto,
                          ::testing::Values(Photo{"camera.png", 0.015}, Photo{"astronaut.png", 0.02},
                                            Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035},
-                                           Photo{"camera.png", 0.025, tone::Drive::width},
-                                           Photo{"astronaut.png", 0.03, tone::Drive::width},
-                                           Photo{"coffee.png", 0.023, tone::Drive::width},
+                                           Photo{"camera.png", 0.02, tone::Drive::width},
+                                           Photo{"astronaut.png", 0.027, tone::Drive::width},
+                                           Photo{"coffee.png", 0.021, tone::Drive::width},
                                            Photo{"rocket.jpg", 0.01, tone::Drive::width},
-                                           Photo{"camera.png", 0.02, tone::Drive::both},
-                                           Photo{"astronaut.png", 0.024, tone::Drive::both},
-                                           Photo{"coffee.png", 0.022, tone::Drive::both},
+                                           Photo{"camera.png", 0.019, tone::Drive::both},
+                                           Photo{"astronaut.png", 0.023, tone::Drive::both},
+                                           Photo{"coffee.png", 0.021, tone::Drive::both},
                                            Photo{"rocket.jpg", 0.015, tone::Drive::both}),
                          [](const auto& p) {
                            std::string n = p.param.file;
