@@ -5,7 +5,9 @@
 // (k = floor((n-1)/2)) is drawn wherever w > 0, its offset shrinking to fit, so the taper
 // shows: outer passes drop out toward the tips. Passes alternate direction (serpentine) and are
 // chained into one pen-down path where the joining move stays inside the mark. The maths is
-// pass_core.hpp's, shared with the firmware's G-code co-processor.
+// pass_core.hpp's, shared with the firmware's G-code co-processor. A mark with
+// passes_follow_width (tone shapes) has its passes placed from the local width instead, and is
+// chained stretch by stretch where that moves the pen less (docs/planning.md).
 #pragma once
 #include <utility>
 #include <vector>
