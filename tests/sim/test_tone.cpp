@@ -79,9 +79,9 @@ RampFigures ramp_figures(const char* drive) {
 }
 
 // Each drive of docs/tone.md ("The inverse") on the ramp. Targets: MAE <= 0.03 and the plotted
-// tone monotone along the ramp (rho >= 0.99); figures in docs/tone.md, "Measurements". The width
-// and both drives miss the MAE target (measured 0.0653 and 0.0462, too dark; rho 1.000): their
-// thresholds hold the figures reached, so that a regression shows.
+// tone monotone along the ramp (rho >= 0.99), held for every drive; figures in docs/tone.md,
+// "Measurements". The width and both drives meet them since tone shapes' passes follow the
+// local width (they were 0.0653 and 0.0462 with passes from the widest point).
 struct Drive {
   const char* name;
   double max_mae, min_rho;
@@ -97,9 +97,24 @@ TEST_P(ToneRamp, RampAcrossA4IsMatchedAndMonotone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Drives, ToneRamp,
-                         ::testing::Values(Drive{"spacing", 0.03, 0.99}, Drive{"width", 0.07, 0.99},
-                                           Drive{"both", 0.05, 0.99}),
+                         ::testing::Values(Drive{"spacing", 0.03, 0.99}, Drive{"width", 0.03, 0.99},
+                                           Drive{"both", 0.03, 0.99}),
                          [](const auto& p) { return std::string(p.param.name); });
+
+// The planner draws a tone shape's passes following the local width (docs/planning.md), and
+// only a tone shape's: the marks of every layer carry the flag, a plain shape's marks do not.
+TEST(Tone, OnlyToneShapesPassesFollowTheWidth) {
+  const std::string plain =
+      R"({"burin":1,"canvas":{"width":100,"height":100},"shapes":[{"name":"p","mask":[[[10,10],[90,10],[90,90],[10,90]]],"width":0.6,"spacing":2,"direction":30)";
+  const std::vector<Mark> toned =
+      hatch_scene(parse_scene_json(plain + R"(,"ops":[{"op":"tone","value":0.6}]}]})", "t.json"),
+                  HatchOptions{});
+  const std::vector<Mark> untoned = hatch_scene(parse_scene_json(plain + "}]}", "p.json"), {});
+  ASSERT_FALSE(toned.empty());
+  ASSERT_FALSE(untoned.empty());
+  for (const Mark& m : toned) EXPECT_TRUE(m.passes_follow_width) << m.shape;
+  for (const Mark& m : untoned) EXPECT_FALSE(m.passes_follow_width) << m.shape;
+}
 
 // Constant patches across the tone range, one to four layers: the plotted mean tone against the
 // target (the calibration of the model's packing, docs/tone.md).
@@ -123,12 +138,14 @@ TEST(Tone, ConstantPatchesHaveTheirTone) {
 // Real photographs shipped by Debian (python3-skimage's sample data; scripts/install-deps.sh):
 // camera (CC0, Lav Varshney), astronaut (NASA, public domain), coffee (CC0, Rachel Michetti) and
 // rocket (SpaceX, public domain; a JPEG), each fitted onto A4 by burin's picture path.
-// Thresholds: the target is 0.05 each, met by all four; each test holds its photograph near the
-// figure measured (camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; docs/tone.md,
-// "Measurements") so that a regression shows.
+// Thresholds: the target is 0.05 each, met by all four with every drive; each test holds its
+// photograph near the figure measured (docs/tone.md, "Measurements") so that a regression
+// shows. Spacing drive: camera 0.0104, astronaut 0.0145, coffee 0.0156, rocket 0.0274; width:
+// 0.0151, 0.0219, 0.0161, 0.0055; both: 0.0141, 0.0182, 0.0160, 0.0104.
 struct Photo {
   const char* file;
   double max_mae;
+  tone::Drive drive = tone::Drive::spacing;
 };
 class TonePhoto : public ::testing::TestWithParam<Photo> {};
 
@@ -136,24 +153,41 @@ TEST_P(TonePhoto, PlotMatchesThePicture) {
   const std::string path =
       std::string("/usr/lib/python3/dist-packages/skimage/data/") + GetParam().file;
   ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing: run scripts/install-deps.sh";
-  const Scene scene = picture_scene(path, PictureOptions{});
+  PictureOptions options;
+  options.settings.drive = GetParam().drive;
+  const Scene scene = picture_scene(path, options);
   const auto plot = tone_test::plot_scene(scene);
   const HatchingShape& shape = plot.scene.shapes.front();
   const auto tgt = sim::target_picture(load_grey_image(path), shape.bbox, plot.picture.width,
                                        plot.picture.height, 10);
   const sim::ToneError e = sim::tone_error(plot.picture, tgt, shape.bbox, plot.sigma);
-  std::printf("%s: sigma %.2f mm, MAE %.4f (mean plot %.3f, target %.3f), %zu marks\n",
-              GetParam().file, plot.sigma, e.mae, e.mean_plot, e.mean_target,
-              plot.plan.paths.size());
+  const tone::Drive d = GetParam().drive;
+  std::printf("%s, %s drive: sigma %.2f mm, MAE %.4f (mean plot %.3f, target %.3f), %zu paths\n",
+              GetParam().file,
+              d == tone::Drive::width  ? "width"
+              : d == tone::Drive::both ? "both"
+                                       : "spacing",
+              plot.sigma, e.mae, e.mean_plot, e.mean_target, plot.plan.paths.size());
   EXPECT_LE(e.mae, GetParam().max_mae);
 }
 
 INSTANTIATE_TEST_SUITE_P(Debian, TonePhoto,
                          ::testing::Values(Photo{"camera.png", 0.015}, Photo{"astronaut.png", 0.02},
-                                           Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035}),
+                                           Photo{"coffee.png", 0.02}, Photo{"rocket.jpg", 0.035},
+                                           Photo{"camera.png", 0.02, tone::Drive::width},
+                                           Photo{"astronaut.png", 0.027, tone::Drive::width},
+                                           Photo{"coffee.png", 0.021, tone::Drive::width},
+                                           Photo{"rocket.jpg", 0.01, tone::Drive::width},
+                                           Photo{"camera.png", 0.019, tone::Drive::both},
+                                           Photo{"astronaut.png", 0.023, tone::Drive::both},
+                                           Photo{"coffee.png", 0.021, tone::Drive::both},
+                                           Photo{"rocket.jpg", 0.015, tone::Drive::both}),
                          [](const auto& p) {
                            std::string n = p.param.file;
-                           return n.substr(0, n.find('.'));
+                           const tone::Drive d = p.param.drive;
+                           return n.substr(0, n.find('.')) + (d == tone::Drive::width  ? "_width"
+                                                              : d == tone::Drive::both ? "_both"
+                                                                                       : "");
                          });
 
 }  // namespace

@@ -34,4 +34,24 @@ inline void pass_point(double o, double w, bool centre, double nib, double& offs
   }
 }
 
+// Passes that follow the local width (docs/planning.md, "Passes that follow the width"; tone
+// shapes). Where the mark is w wide, with D = max(0, w - nib): pass 0 runs along one edge (ink
+// edge on the mark's edge, offset -D/2) wherever w > 0 — on the spine where w <= nib; pass n-1
+// along the other edge (+D/2) where w > nib; pass k in between at -D/2 + k nib where w > (k+1)
+// nib, so it comes out from under pass n-1 and the passes tile the width edge to edge. The ink
+// across is max(w, nib) wherever w > 0, and no more passes are drawn there than ceil(w / nib),
+// the fewest nib-wide passes that can cover w. Offsets grow with k wherever a pass is drawn.
+inline double follow_threshold(int k, int n, double nib) {
+  if (k == 0) return 0;
+  return k == n - 1 ? nib : (k + 1) * nib;
+}
+
+// The spine point of follow-width pass k of n where the mark is w wide: its offset, and the
+// margin f = w - threshold (drawn where f > 0).
+inline void follow_point(int k, int n, double w, double nib, double& offset, double& f) {
+  const double half = n <= 1 ? 0.0 : 0.5 * std::max(0.0, w - nib);
+  offset = k == 0 ? -half : k == n - 1 ? half : -half + k * nib;
+  f = w - follow_threshold(k, n, nib);
+}
+
 }  // namespace burin::pass_core
