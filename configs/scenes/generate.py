@@ -311,6 +311,22 @@ def messy():
             "ops": [{"op": "feather", "width": 15}]}])
 
 
+def critical():
+    # Critical points of the direction field (docs/engine.md, "Critical points and loops"): a
+    # vortex about (30, 50) plus a source at (70, 50), both falling off as 1/r, so their sum
+    # vanishes at a saddle, (50, 30).
+    bb = [0, 0, 100, 100]
+    res = [50, 50]
+
+    def d(x, y):
+        ax, ay, bx, by = x - 30, y - 50, x - 70, y - 50
+        ra, rb = ax * ax + ay * ay, bx * bx + by * by
+        return (-ay / ra + bx / rb, ax / ra + by / rb)
+    write("critical-points.json", (100, 100),
+          [{"name": "critical", "mask": [rect(0, 0, 100, 100)], "resolution": res,
+            "width": 0.4, "spacing": 2.0, "direction": tensor_grid(bb, res, d)}])
+
+
 if __name__ == "__main__":
     fig02()
     fig21()
@@ -324,3 +340,4 @@ if __name__ == "__main__":
     occlusion()
     open_ends()
     messy()
+    critical()

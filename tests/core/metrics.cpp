@@ -137,6 +137,11 @@ double distance_to_barriers(const HatchingShape& s, Vec2 p) {
 }
 
 SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks) {
+  return spacing_ratio(s, marks, [](Vec2) { return true; });
+}
+
+SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks,
+                           const std::function<bool(Vec2)>& keep) {
   const double cell = std::max(min_spacing(s), 0.1);
   const MarkIndex index(marks, cell);
   std::vector<double> ratios;
@@ -145,6 +150,7 @@ SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& mark
       const Vec2 p{mp.x, mp.y};
       const double dsep = field_spacing(s, p);
       if (distance_to_mask_edges(s, p) <= dsep || distance_to_barriers(s, p) <= dsep) continue;
+      if (!keep(p)) continue;
       ratios.push_back(index.nearest(p, 3 * dsep, m) / dsep);
     }
   SpacingStats st;
@@ -177,6 +183,76 @@ double cavity_fraction(const HatchingShape& s, const std::vector<Mark>& marks) {
       if (index.nearest(p, limit * 1.01, SIZE_MAX) > limit) ++empty;
     }
   return interior == 0 ? 0.0 : double(empty) / double(interior);
+}
+
+double largest_empty_disc(const HatchingShape& s, const std::vector<Mark>& marks, Vec2 centre,
+                          double radius) {
+  const double cell = std::max(min_spacing(s), 0.1);
+  const MarkIndex index(marks, cell);
+  const double h = min_spacing(s) / 8, cap = 4 * radius + 4 * cell;
+  double worst = 0;
+  const int n = int(std::ceil(radius / h));
+  for (int j = -n; j <= n; ++j)
+    for (int i = -n; i <= n; ++i) {
+      const Vec2 p{centre.x + i * h, centre.y + j * h};
+      if (distance(p, centre) > radius || !inside_mask(s, p)) continue;
+      worst = std::max(worst, index.nearest(p, cap, SIZE_MAX));
+    }
+  return worst;
+}
+
+std::size_t self_overlapping_marks(const HatchingShape& s, const std::vector<Mark>& marks,
+                                   bool within_test) {
+  std::size_t n = 0;
+  for (const Mark& m : marks) {
+    const auto& pts = m.points;
+    if (pts.size() < 4) continue;
+    std::vector<double> along(pts.size(), 0.0);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      along[i] =
+          along[i - 1] + distance(Vec2{pts[i - 1].x, pts[i - 1].y}, Vec2{pts[i].x, pts[i].y});
+    const double total = along.back();
+    const bool closed =
+        distance(Vec2{pts.front().x, pts.front().y}, Vec2{pts.back().x, pts.back().y}) < 1e-6;
+    const double dsep = field_spacing(s, Vec2{pts[0].x, pts[0].y});
+    bool overlaps = false;
+    for (std::size_t i = 0; i + 1 < pts.size() && !overlaps; ++i)
+      for (std::size_t j = i + 2; j + 1 < pts.size() && !overlaps; ++j) {
+        const Vec2 a{pts[i].x, pts[i].y}, b{pts[i + 1].x, pts[i + 1].y};
+        const Vec2 c{pts[j].x, pts[j].y}, d{pts[j + 1].x, pts[j + 1].y};
+        // Apart along the mark: the nearest ends of the two segments, the shorter way round.
+        double apart = along[j] - along[i + 1];
+        if (closed) apart = std::min(apart, total - along[j + 1] + along[i]);
+        if (apart <= 2 * dsep) continue;
+        if (segments_cross(a, b, c, d)) {
+          overlaps = true;
+          break;
+        }
+        // Segments that do not cross are nearest at an end of one of them.
+        const double gap = std::min({point_segment(a, c, d), point_segment(b, c, d),
+                                     point_segment(c, a, b), point_segment(d, a, b)});
+        if (within_test) {
+          overlaps = gap < 0.5 * dsep;
+          continue;
+        }
+        const double widest =
+            std::max(pts[i].width, pts[i + 1].width) + std::max(pts[j].width, pts[j + 1].width);
+        if (gap >= 0.5 * widest) continue;
+        // Ink on ink: at 8 places along each segment, the strokes' half widths there reach
+        // across (tapered tips carry their own, thinner, widths).
+        constexpr int kPlaces = 8;
+        for (int u = 0; u <= kPlaces && !overlaps; ++u)
+          for (int v = 0; v <= kPlaces && !overlaps; ++v) {
+            const double tu = double(u) / kPlaces, tv = double(v) / kPlaces;
+            const Vec2 x = a + (b - a) * tu, y = c + (d - c) * tv;
+            const double wx = pts[i].width + (pts[i + 1].width - pts[i].width) * tu;
+            const double wy = pts[j].width + (pts[j + 1].width - pts[j].width) * tv;
+            overlaps = distance(x, y) < 0.5 * (wx + wy);
+          }
+      }
+    if (overlaps) ++n;
+  }
+  return n;
 }
 
 std::size_t barrier_crossings(const HatchingShape& s, const std::vector<Mark>& marks) {

@@ -3,6 +3,7 @@
 // crossings, points outside the mask, tangent agreement with the field.
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "burin/core/mark.hpp"
@@ -25,6 +26,19 @@ double distance_to_barriers(const HatchingShape& s, Vec2 p);  // 1e300 without b
 
 // Spine points farther than d_sep from mask edges and barriers: nearest *other* mark / d_sep.
 SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks);
+// The same over the spine points `keep` accepts too (critical points: outside their discs).
+SpacingStats spacing_ratio(const HatchingShape& s, const std::vector<Mark>& marks,
+                           const std::function<bool(Vec2)>& keep);
+// The radius of the largest mark-free disc centred within `radius` of `centre` (and inside the
+// mask): the largest distance from such a centre, on a grid of d_sep/8, to the nearest mark.
+double largest_empty_disc(const HatchingShape& s, const std::vector<Mark>& marks, Vec2 centre,
+                          double radius);
+// Marks whose ink overlaps itself: two of its segments more than 2 d_sep apart along the mark
+// (around a closed mark, the shorter way) that cross, or have places (8 along each) closer
+// than their half widths there add up to. `within_test`: closer than d_sep / 2 instead (the d_test
+// that keeps different marks apart).
+std::size_t self_overlapping_marks(const HatchingShape& s, const std::vector<Mark>& marks,
+                                   bool within_test = false);
 // Fraction of interior sample points (a grid of d_sep/4) farther than 0.75 d_sep from every mark.
 double cavity_fraction(const HatchingShape& s, const std::vector<Mark>& marks);
 // Mark segments that cross a barrier segment.

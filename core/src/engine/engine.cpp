@@ -185,6 +185,7 @@ bool Engine::build() {
                             ? std::max(plan_.step, 0.25 * plan_.min_spacing)
                             : plan_.step;
   grid_seeds_.init(shape_.bbox, finest);
+  find_critical_points();
   if (options_.seeding == Seeding::line) build_line_seeds();
   return true;
 }

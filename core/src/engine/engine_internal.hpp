@@ -75,6 +75,15 @@ class GridSeeds {
   void start_level();
 };
 
+// A critical point of the direction field (critical.cpp): where it is, its winding (twice its
+// Poincare index: the deviator's turns around a loop about it) and what it looks like.
+enum class CriticalKind : std::uint8_t { other, centre, source, saddle };
+struct CriticalPoint {
+  Vec2 p;
+  int winding = 0;
+  CriticalKind kind = CriticalKind::other;
+};
+
 class Engine {
  public:
   Engine(const ShapeView& shape, const EngineOptions& options, const Plan& plan)
@@ -97,10 +106,18 @@ class Engine {
   bool in_view(Vec2 p, Vec2 c) const;  // c inside the bbox and not behind a barrier from p
   // Gap fill of grid and line seeding: candidates beside every stored point, in pool order.
   bool next_gap_seed(Vec2& p);
+  // critical.cpp
+  void find_critical_points();
+  double vanishing_point(int c, int r, Vec2& p) const;
+  CriticalKind classify(const CriticalPoint& cp) const;
+  bool next_critical_seed(Vec2& p);
+  bool near_critical_point(Vec2 p, double spacing) const;
   // trace.cpp
   EngineStatus try_seed(Vec2 p, const Known* data);
   EngineStatus trace(int sign, const Known& seed, std::int32_t line, std::size_t& added);
   void add_secondary_candidates(Vec2 q, const Known& k);
+  enum class Loop { no, near, closes };
+  Loop closing(Vec2 p, Vec2 q, double along, double dsep) const;
   // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
   Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
   int self_gap(double spacing) const;
@@ -190,8 +207,15 @@ class Engine {
   Vec2 gap_pending_[2];        // that point's candidates not yet tried
   int gap_pending_count_ = 0;
   bool centre_tried_ = false;
-  bool snap_seed_ = false;         // the seed in hand is a grid seed of grid or line seeding
-  bool curved_ = false;            // the streamline in progress took an RK4 step
+  // The critical points found (a fixed table: a field with more seeds the rest as before), the
+  // one being seeded around and its next ray.
+  static constexpr std::size_t kMaxCritical = 16;
+  CriticalPoint critical_[kMaxCritical];
+  std::size_t critical_count_ = 0, critical_next_ = 0;
+  int critical_ray_ = 0;
+  bool closed_ = false;     // the forward trace came back to its seed: the streamline is a loop
+  bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
+  bool curved_ = false;     // the streamline in progress took an RK4 step
   double end_taper_[2] = {0, 0};   // mm: taper of the barrier the forward, backward end met
   std::uint32_t chop_serial_ = 0;  // pieces chopped so far: the key of each one's break phases
   std::uint32_t fade_serial_ = 0;  // pieces faded so far: the key of each one's phase

@@ -154,6 +154,7 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   const double sep = (1 - kEpsilon) * k.spacing;
   if ((data != nullptr || sep != min_sep) && !occupancy_.at_least(p, sep, barriers()))
     return EngineStatus::ok;
+  if (critical_count_ > 0 && near_critical_point(p, k.spacing)) return EngineStatus::ok;
   if (snap_seed_) snap(p, k);
 
   const std::int32_t line = next_line_++;
@@ -167,8 +168,10 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
   std::size_t forward = 0, backward = 0;
   curved_ = false;
   end_taper_[0] = end_taper_[1] = 0;
+  closed_ = false;
   EngineStatus st = trace(+1, k, line, forward);
-  if (st == EngineStatus::ok) st = trace(-1, k, line, backward);
+  // A loop closed on its seed has no backward half: it would start inside its own end.
+  if (st == EngineStatus::ok && !closed_) st = trace(-1, k, line, backward);
   if (st != EngineStatus::ok) return st;
   note_range(seed - backward, seed + forward);  // a discarded streamline used its slots too
 
@@ -200,7 +203,9 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
   Vec2 dir = seed.dir * static_cast<double>(sign);
   k.dir = dir;
   double d_prev = k.spacing;  // the seed passed its d_sep test
-  int inside = 1;             // seeds start inside the mask
+  const Vec2 seed_p = p;
+  double along = 0;  // arc length traced
+  int inside = 1;    // seeds start inside the mask
   for (;;) {
     if (added >= room) return EngineStatus::streamline_too_long;
     // Midpoint rule: direction at p + h/2 v(p), sign kept consistent with the last step.
@@ -239,7 +244,19 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     k.dir = s.valid && s.dir_valid ? aligned(s.dir, dmid) : dmid;
     const double dsep = k.spacing, dtest = 0.5 * dsep;
     const std::int32_t index = static_cast<std::int32_t>(sign * static_cast<int>(added + 1));
-    const double d = occupancy_.distance(q, 0, dsep, line, index, self_gap(dsep), walls);
+    along += span(p, q);
+    // Coming back to the seed along the seed's own line (a loop about a centre): the loop
+    // closes exactly on the seed, at full width, instead of tapering d_test short of it (a gap
+    // of d_sep/2 with a tapered end) or overlapping it. Its own points do not stop it there;
+    // other streamlines still do.
+    const Loop loop = sign > 0 ? closing(p, q, along, dsep) : Loop::no;
+    const double d = occupancy_.distance(q, 0, dsep, line, index,
+                                         loop == Loop::no ? self_gap(dsep) : (1 << 30), walls);
+    if (loop == Loop::closes && d > dtest) {
+      q = seed_p;
+      last = true;
+      closed_ = true;
+    }
     double factor = std::clamp((d - dtest) / (dsep - dtest), 0.0, 1.0);
     if (d <= dtest) {
       // The tip: where the distance falls to d_test along p->q (linear estimate).
@@ -258,7 +275,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
       if (inside == 0) last = true;  // left the mask: the clip cuts this step
     }
     const std::size_t slot = sign > 0 ? origin + (added + 1) : origin - (added + 1);
-    points_[slot] = {q.x, q.y, k.width * factor};
+    points_[slot] = {q.x, q.y, closed_ ? points_[origin].width : k.width * factor};
     spacing_[slot] = dsep;
     dirs_[slot] = k.dir;
     if (!occupancy_.insert(q, line, index)) return EngineStatus::too_many_points;
@@ -269,6 +286,22 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     dir = k.dir;
     d_prev = d;
   }
+}
+
+// Whether the forward step p -> q returns to the seed: after more than 4 d_sep of arc (beyond
+// the self gap of ~3 spacings), heading within 45 degrees of the seed's direction. `closes`:
+// the step passes within d_sep / 4 of the seed (q becomes the seed, a kink of at most that);
+// `near`: the seed lies ahead of q, within 60 degrees of the heading and d_sep + a step.
+Engine::Loop Engine::closing(Vec2 p, Vec2 q, double along, double dsep) const {
+  if (critical_count_ == 0 || along <= 4 * dsep) return Loop::no;
+  const Vec2 s{points_[origin_].x, points_[origin_].y};
+  const Vec2 step = q - p;
+  const double len = span(p, q);
+  if (!(len > 0) || dot(step, dirs_[origin_]) < 0.7071 * len) return Loop::no;
+  const double t = dot(s - p, step) / (len * len);
+  if (t > 0 && t <= 1 && std::fabs(cross(step, s - p)) <= 0.25 * dsep * len) return Loop::closes;
+  const double ahead = dot(s - q, step), reach = span(q, s);
+  return ahead >= 0.5 * reach * len && reach <= dsep + plan_.step ? Loop::near : Loop::no;
 }
 
 Vec2 Engine::rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const {

@@ -47,6 +47,7 @@ struct EngineRun {
   std::size_t streamlines = 0;            // streamlines accepted (before clipping)
   std::size_t seeds_tried = 0;            // seeds popped from all queues
   std::size_t secondary_streamlines = 0;  // accepted streamlines grown from secondary seeds
+  std::size_t critical_points = 0;        // of the direction field, seeded around (docs/engine.md)
   std::size_t arena_used = 0;             // bytes of the arena actually carved
   // High-water marks of the fixed-capacity structures against their capacities (make_plan),
   // the figures their sizing is argued from (docs/firmware.md).
