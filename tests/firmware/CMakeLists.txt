@@ -12,7 +12,8 @@ set(scenes
   barrier-width-only ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-width-only.json
   barrier-taper ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-taper.json
   choppiness ${PROJECT_SOURCE_DIR}/configs/scenes/choppiness.json
-  soft-mask ${PROJECT_SOURCE_DIR}/configs/scenes/soft-mask.json)
+  soft-mask ${PROJECT_SOURCE_DIR}/configs/scenes/soft-mask.json
+  critical-points ${PROJECT_SOURCE_DIR}/configs/scenes/critical-points.json)
 
 if(BURIN_ARM_GXX AND BURIN_QEMU_ARM AND BURIN_PYTHON3)
   include(ExternalProject)

@@ -2,8 +2,8 @@
 // critical-point handling the paper's Section 6 lists as missing): found once from the field
 // grid by the Poincare index of each quad of cell centres, classified by how the field meets
 // the rays from the point, and seeded before anything else so the marks around them start
-// there: a ring d_sep out around a centre, seeds d_sep/2 out on the hyperbolas' vertices of a
-// saddle, d_sep out on the rays of a source. No memory beyond the engine's own fixed table.
+// there: a ring 3/4 d_sep out around a centre, seeds d_sep apart on the circle 2 d_sep out
+// around a source. No memory beyond the engine's own fixed table.
 #include <algorithm>
 #include <cmath>
 
@@ -33,6 +33,7 @@ int crossing(Vec2 a, Vec2 b) {
   return a_below ? 1 : -1;
 }
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kRays = 32;             // directions sampled around a point to classify it
 constexpr double kTangential = 0.35;  // |cos| between field and ray: below, the field goes round
 constexpr double kRadial = 0.7;       // above, the field runs along the ray
@@ -140,7 +141,7 @@ CriticalKind Engine::classify(const CriticalPoint& cp) const {
   double sum = 0;
   int n = 0;
   for (int k = 0; k < kRays; ++k) {
-    const double a = 2 * 3.14159265358979323846 * k / kRays;
+    const double a = 2 * kPi * k / kRays;
     const Vec2 ray{std::cos(a), std::sin(a)};
     const FieldSample f = sampler_.sample_direction(cp.p + ray * radius);
     if (!f.valid || !f.dir_valid) continue;
@@ -154,51 +155,37 @@ CriticalKind Engine::classify(const CriticalPoint& cp) const {
                              : CriticalKind::other;
 }
 
-// The next seed around a critical point: for each point in turn, the directions in which the
-// field is tangential to a circle about it (every direction for a centre: one seed, d_sep out,
-// grows the innermost ring; the four hyperbola vertices of a saddle, d_sep/2 out) or, for a
-// source, every d_sep along the circle of radius 2 d_sep.
+// The next seed around a critical point, for each point in turn: around a centre, the first
+// direction in which the field is tangential to the circle 3/4 d_sep out (its streamline is
+// the innermost ring; the other directions' seeds fall on it and are refused); around a source
+// or sink, every d_sep along the circle 2 d_sep out (radial marks converging from all sides,
+// stopped by d_test as anywhere). A saddle gets none: seeds at its hyperbolas' vertices were
+// tried (d_sep/2 out) and left more ink gaps in small masks than the placement without them
+// (docs/engine.md).
 bool Engine::next_critical_seed(Vec2& p) {
   while (critical_next_ < critical_count_) {
     const CriticalPoint& cp = critical_[critical_next_];
     const FieldSample s = sampler_.sample_scalars(cp.p);
     const double dsep = s.valid ? s.spacing : plan_.min_spacing;
-    const double radius = cp.kind == CriticalKind::saddle   ? 0.5 * dsep
-                          : cp.kind == CriticalKind::source ? 2 * dsep
-                                                            : dsep;
-    while (critical_ray_ < kRays) {
+    const bool source = cp.kind == CriticalKind::source;
+    const double radius = (source ? 2 : 0.75) * dsep;
+    // Rays about d_sep apart along the source's circle.
+    const int every = std::max(1, int(std::floor(kRays * dsep / (2 * kPi * radius))));
+    while (critical_ray_ < kRays &&
+           (cp.kind == CriticalKind::centre || cp.kind == CriticalKind::source)) {
       const int k = critical_ray_++;
-      const double a = 2 * 3.14159265358979323846 * k / kRays;
+      const double a = 2 * kPi * k / kRays;
       const Vec2 ray{std::cos(a), std::sin(a)};
       const Vec2 q = cp.p + ray * radius;
-      if (cp.kind == CriticalKind::other) break;
-      if (cp.kind == CriticalKind::source) {
-        // One ray in kRays / rays_wanted: about d_sep apart along the circle.
-        const int every =
-            std::max(1, int(std::floor(kRays * dsep / (2 * 3.14159265358979 * radius))));
+      if (source) {
         if (k % every != 0) continue;
         p = q;
         return true;
       }
       const FieldSample f = sampler_.sample_direction(q);
-      if (!f.valid || !f.dir_valid) continue;
-      const double c = std::fabs(dot(f.dir, ray));
-      if (cp.kind == CriticalKind::centre) {
-        if (c > kTangential) continue;
-        p = q;
-        return true;  // try_seed refuses the other rays' seeds once the ring is there
-      }
-      // A saddle: the local minima of |cos| along the circle are the hyperbolas' vertices.
-      auto cos_at = [&](int j) {
-        const double aj = 2 * 3.14159265358979323846 * j / kRays;
-        const Vec2 rj{std::cos(aj), std::sin(aj)};
-        const FieldSample fj = sampler_.sample_direction(cp.p + rj * radius);
-        return fj.valid && fj.dir_valid ? std::fabs(dot(fj.dir, rj)) : 1.0;
-      };
-      if (c <= kTangential && c <= cos_at(k - 1) && c < cos_at(k + 1)) {
-        p = q;
-        return true;
-      }
+      if (!f.valid || !f.dir_valid || std::fabs(dot(f.dir, ray)) > kTangential) continue;
+      p = q;
+      return true;
     }
     ++critical_next_;
     critical_ray_ = 0;
@@ -206,13 +193,14 @@ bool Engine::next_critical_seed(Vec2& p) {
   return false;
 }
 
-// Seeds closer than d_sep/2 to a critical point start where the field has no direction, and
-// inside the innermost ring of a centre (d_sep out) a seed 3/4 d_sep from it would trace a loop
-// too small to close: it would taper both ends into a blot.
+// Seeds closer than d_sep/2 to a centre or a source start where the field has no direction:
+// inside a centre's innermost ring such a seed traced a loop too small to close, both ends
+// tapered into a blot.
 bool Engine::near_critical_point(Vec2 p, double spacing) const {
   for (std::size_t i = 0; i < critical_count_; ++i) {
-    if (critical_[i].kind == CriticalKind::other) continue;
-    const double r = (critical_[i].kind == CriticalKind::centre ? 0.75 : 0.5) * spacing;
+    if (critical_[i].kind != CriticalKind::centre && critical_[i].kind != CriticalKind::source)
+      continue;
+    const double r = 0.5 * spacing;
     const Vec2 d = p - critical_[i].p;
     if (dot(d, d) < r * r) return true;
   }
