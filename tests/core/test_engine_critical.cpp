@@ -210,7 +210,8 @@ TEST(CriticalPoints, NoneInFieldsWithoutThem) {
 }
 
 // The baseline figures for docs/engine.md: marks written by another binary (BURIN_CRITICAL_MARKS,
-// `burin hatch configs/scenes/critical-points.json -o marks.json`), measured the same way.
+// `burin hatch configs/scenes/critical-points.json -o marks.json`), measured the same way;
+// skipped without it.
 TEST(CriticalPoints, MeasureMarksFromAFile) {
   const char* path = std::getenv("BURIN_CRITICAL_MARKS");
   if (path == nullptr) GTEST_SKIP() << "BURIN_CRITICAL_MARKS not set";
@@ -219,6 +220,12 @@ TEST(CriticalPoints, MeasureMarksFromAFile) {
   text << in.rdbuf();
   const std::vector<Mark> marks = parse_marks_json(text.str(), path);
   const Vec2 points[3] = {kCentre, kSource, kSaddle};
+  // Another scene (BURIN_CRITICAL_SCENE): its first shape, loops and overlaps only.
+  if (const char* other = std::getenv("BURIN_CRITICAL_SCENE")) {
+    const Scene scene = load_scene(other);
+    print("from file", Seeding::neighbour, measure(scene.shapes.at(0), marks, points, 0), 0);
+    return;
+  }
   print("from file", Seeding::neighbour, measure(scene_shape(), marks, points, 3), 3);
 }
 
