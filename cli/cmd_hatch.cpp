@@ -114,6 +114,9 @@ void run_hatch(const HatchArgs& args) {
         total.peak_points, total.point_capacity, total.peak_runs, total.peak_line,
         total.line_capacity, total.peak_neighbours, total.neighbour_capacity,
         total.neighbours_dropped);
+    if (total.critical_points > 0)
+      std::printf("critical points: %zu (of the direction fields; docs/engine.md)\n",
+                  total.critical_points);
     // Per shape the spacing range its fields hold (auto mode picks it from the tone).
     for (const HatchingShape& s : scene.shapes) {
       if (s.spacing.values.empty()) continue;

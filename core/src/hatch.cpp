@@ -115,6 +115,7 @@ std::vector<Mark> hatch_scene(const Scene& scene, const HatchOptions& options, H
                              {&total.peak_neighbours, run.peak_neighbours}})
       *sum = std::max(*sum, part);
     total.neighbours_dropped += run.neighbours_dropped;
+    total.critical_points += run.critical_points;
     if (progress) progress(i + 1, marks.size());
   }
   // Pen lines (an SVG's strokes) after the hatching: one mark each at the stroke's width, so the

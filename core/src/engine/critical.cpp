@@ -34,7 +34,8 @@ int crossing(Vec2 a, Vec2 b) {
 }
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kRays = 32;             // directions sampled around a point to classify it
+constexpr int kRays = 32;
+constexpr double kRingSteps = 16;     // directions sampled around a point to classify it
 constexpr double kTangential = 0.35;  // |cos| between field and ray: below, the field goes round
 constexpr double kRadial = 0.7;       // above, the field runs along the ray
 }  // namespace
@@ -184,6 +185,9 @@ bool Engine::next_critical_seed(Vec2& p) {
       }
       const FieldSample f = sampler_.sample_direction(q);
       if (!f.valid || !f.dir_valid || std::fabs(dot(f.dir, ray)) > kTangential) continue;
+      // At least kRingSteps steps a turn: at the engine's step (d_sep) the ring, 4.7 steps
+      // round, was a pentagon, in a coarse grid's field a self-crossing one.
+      ring_step_ = std::min(plan_.step, 2 * kPi * radius / kRingSteps);
       p = q;
       return true;
     }

@@ -119,8 +119,8 @@ class Engine {
   enum class Loop { no, near, closes };
   Loop closing(Vec2 p, Vec2 q, double along, double dsep) const;
   // RK4 from p with the midpoint rule's two direction samples; q_mid if it cannot be used.
-  Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const;
-  int self_gap(double spacing) const;
+  Vec2 rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid, double h) const;
+  int self_gap(double spacing, double step) const;
   // Moves a passing grid seed (and its data) to a whole multiple of d_sep from the nearest
   // streamline within reach (trace.cpp); false, both unchanged, where that would not pass.
   bool snap(Vec2& p, Known& k) const;
@@ -214,6 +214,7 @@ class Engine {
   std::size_t critical_count_ = 0, critical_next_ = 0;
   int critical_ray_ = 0;
   bool closed_ = false;     // the forward trace came back to its seed: the streamline is a loop
+  double ring_step_ = 0;    // mm: the step of the seed in hand when it is a centre's ring, else 0
   bool snap_seed_ = false;  // the seed in hand is a grid seed of grid or line seeding
   bool curved_ = false;     // the streamline in progress took an RK4 step
   double end_taper_[2] = {0, 0};   // mm: taper of the barrier the forward, backward end met

@@ -97,6 +97,7 @@ void Engine::build_line_seeds() {
 bool Engine::next_seed(Vec2& p, const Known*& data) {
   data = nullptr;
   snap_seed_ = false;
+  ring_step_ = 0;
   // Around the field's critical points first, all of them, in every seeding (critical.cpp):
   // the marks there start where they can close or converge cleanly, and the rest grows from them.
   if (next_critical_seed(p)) return true;

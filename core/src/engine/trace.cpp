@@ -62,11 +62,11 @@ bool Engine::witnessed(Vec2 p, double radius) const {
   return false;
 }
 
-int Engine::self_gap(double spacing) const {
+int Engine::self_gap(double spacing, double step) const {
   // A streamline ignores its own points closer than ~3 spacings along it, so it can still
   // notice itself when it comes back around (loops in vortex fields).
   // Clamped as a double: longer than any streamline's points, and no overflow for a huge spacing.
-  const double steps = std::ceil(3 * spacing / plan_.step);
+  const double steps = std::ceil(3 * spacing / step);
   return steps < double(1 << 30) ? static_cast<int>(steps) + 2 : (1 << 30);
 }
 
@@ -192,7 +192,8 @@ EngineStatus Engine::try_seed(Vec2 p, const Known* data) {
 }
 
 EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::size_t& added) {
-  const double h = plan_.step;
+  // A centre's innermost ring takes the finer step its seed asks for (critical.cpp).
+  const double h = ring_step_ > 0 ? ring_step_ : plan_.step;
   const BBox& box = shape_.bbox;
   const SegmentGrid* walls = barriers();
   const std::size_t origin = origin_;
@@ -216,7 +217,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     if (walls != nullptr && walls->blocked(p, pmid)) dmid = dir;
     Vec2 q = p + dmid * h;
     if (const Vec2 turn = dmid - dir; dot(turn, turn) > kCurvedStep * kCurvedStep) {
-      q = rk4_step(p, dir, dmid, q);
+      q = rk4_step(p, dir, dmid, q, h);
       curved_ = true;
     }
     bool last = false;
@@ -251,7 +252,7 @@ EngineStatus Engine::trace(int sign, const Known& seed, std::int32_t line, std::
     // other streamlines still do.
     const Loop loop = sign > 0 ? closing(p, q, along, dsep) : Loop::no;
     const double d = occupancy_.distance(q, 0, dsep, line, index,
-                                         loop == Loop::no ? self_gap(dsep) : (1 << 30), walls);
+                                         loop == Loop::no ? self_gap(dsep, h) : (1 << 30), walls);
     if (loop == Loop::closes && d > dtest) {
       q = seed_p;
       last = true;
@@ -304,10 +305,9 @@ Engine::Loop Engine::closing(Vec2 p, Vec2 q, double along, double dsep) const {
   return ahead >= 0.5 * reach * len && reach <= dsep + plan_.step ? Loop::near : Loop::no;
 }
 
-Vec2 Engine::rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid) const {
+Vec2 Engine::rk4_step(Vec2 p, Vec2 k1, Vec2 k2, Vec2 q_mid, double h) const {
   // Classic RK4 with k1, k2 the midpoint rule's samples. Its result is kept only where every
   // sample is valid and in view of p (a barrier between would mix in the far side's field).
-  const double h = plan_.step;
   const SegmentGrid* walls = barriers();
   const Vec2 p3 = p + k2 * (0.5 * h);
   const FieldSample s3 = sampler_.sample_direction(p3);

@@ -26,6 +26,7 @@ struct HatchStats {
   std::size_t point_capacity = 0, peak_points = 0, peak_runs = 0;
   std::size_t line_capacity = 0, peak_line = 0;
   std::size_t neighbour_capacity = 0, peak_neighbours = 0, neighbours_dropped = 0;
+  std::size_t critical_points = 0;  // of the direction fields, all shapes (docs/engine.md)
 };
 
 // Called after each shape with the shapes done and the marks collected so far (progress bars).
