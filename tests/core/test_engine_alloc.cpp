@@ -159,13 +159,25 @@ HatchingShape scene_with_messy_marks() {
   return s;
 }
 
-enum class AllocCase { paper, roles, messy };
+// A vortex and a source (with the saddle between them): critical points found, seeded around,
+// loops closed on their seeds (docs/engine.md, "Critical points and loops").
+HatchingShape scene_with_critical_points() {
+  HatchingShape s = square_shape(100, 50, 2.0, 0.4, 0);
+  set_directions(s, [](Vec2 p) {
+    const Vec2 a = p - Vec2{30, 50}, b = p - Vec2{70, 50};
+    return tensor_vec(Vec2{-a.y, a.x} * (1 / dot(a, a)) + b * (1 / dot(b, b)));
+  });
+  return s;
+}
+
+enum class AllocCase { paper, roles, messy, critical };
 class EngineAllocScenes : public ::testing::TestWithParam<AllocCase> {};
 
 TEST_P(EngineAllocScenes, FullGenerationWithBarriersAllocatesNothing) {
-  const HatchingShape shape = GetParam() == AllocCase::paper   ? scene_with_barriers()
-                              : GetParam() == AllocCase::roles ? scene_with_barrier_roles()
-                                                               : scene_with_messy_marks();
+  const HatchingShape shape = GetParam() == AllocCase::paper      ? scene_with_barriers()
+                              : GetParam() == AllocCase::roles    ? scene_with_barrier_roles()
+                              : GetParam() == AllocCase::critical ? scene_with_critical_points()
+                                                                  : scene_with_messy_marks();
   // The engine proper runs on a view (as on the MCU); building the view over a HatchingShape
   // flattens its curves, which allocates, and happens before the engine starts.
   const HostShapeView view(shape);
@@ -187,14 +199,19 @@ TEST_P(EngineAllocScenes, FullGenerationWithBarriersAllocatesNothing) {
     EXPECT_GT(t.marks, 50u);
     EXPECT_EQ(t.points, run.points);
     EXPECT_LE(run.arena_used, bytes);
+    if (GetParam() == AllocCase::critical) {
+      EXPECT_EQ(run.critical_points, 3u);
+    }
   }
 }
 INSTANTIATE_TEST_SUITE_P(EngineAlloc, EngineAllocScenes,
-                         ::testing::Values(AllocCase::paper, AllocCase::roles, AllocCase::messy),
+                         ::testing::Values(AllocCase::paper, AllocCase::roles, AllocCase::messy,
+                                           AllocCase::critical),
                          [](const ::testing::TestParamInfo<AllocCase>& param_info) {
-                           return param_info.param == AllocCase::paper   ? "paper"
-                                  : param_info.param == AllocCase::roles ? "roles"
-                                                                         : "messy";
+                           return param_info.param == AllocCase::paper      ? "paper"
+                                  : param_info.param == AllocCase::roles    ? "roles"
+                                  : param_info.param == AllocCase::critical ? "critical"
+                                                                            : "messy";
                          });
 
 }  // namespace
