@@ -34,8 +34,10 @@ int crossing(Vec2 a, Vec2 b) {
 }
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kRays = 32;
-constexpr double kRingSteps = 16;     // directions sampled around a point to classify it
+constexpr int kRays = 32;  // directions sampled around a point to classify it
+// Steps a turn of a centre's innermost ring (16 raised the vortex disc's CV to 0.010, 8 gives
+// 0.005; docs/engine.md).
+constexpr double kRingSteps = 8;
 constexpr double kTangential = 0.35;  // |cos| between field and ray: below, the field goes round
 constexpr double kRadial = 0.7;       // above, the field runs along the ray
 }  // namespace
