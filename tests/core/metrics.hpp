@@ -31,14 +31,14 @@ SpacingStats spacing_ratio(const core::HatchingShape& s, const std::vector<core:
                            const std::function<bool(Vec2)>& keep);
 // The radius of the largest mark-free disc centred within `radius` of `centre` (and inside the
 // mask): the largest distance from such a centre, on a grid of d_sep/8, to the nearest mark.
-double largest_empty_disc(const core::HatchingShape& s, const std::vector<core::Mark>& marks, Vec2 centre,
-                          double radius);
+double largest_empty_disc(const core::HatchingShape& s, const std::vector<core::Mark>& marks,
+                          Vec2 centre, double radius);
 // Marks whose ink overlaps itself: two of its segments more than 2 d_sep apart along the mark
 // (around a closed mark, the shorter way) that cross, or have places (8 along each) closer
 // than their half widths there add up to. `within_test`: closer than d_sep / 2 instead (the d_test
 // that keeps different marks apart).
-std::size_t self_overlapping_marks(const core::HatchingShape& s, const std::vector<core::Mark>& marks,
-                                   bool within_test = false);
+std::size_t self_overlapping_marks(const core::HatchingShape& s,
+                                   const std::vector<core::Mark>& marks, bool within_test = false);
 // Fraction of interior sample points (a grid of d_sep/4) farther than 0.75 d_sep from every mark.
 double cavity_fraction(const core::HatchingShape& s, const std::vector<core::Mark>& marks);
 // Mark segments that cross a barrier segment.

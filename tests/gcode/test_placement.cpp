@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "burin/base/error.hpp"
+#include "burin/gcode/dialect_writer.hpp"
 #include "burin/gcode/placement.hpp"
 #include "burin/gcode/plan.hpp"
-#include "burin/gcode/dialect_writer.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
 #include "plan_fixtures.hpp"

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "burin/gcode/plan.hpp"
 #include "burin/gcode/dialect_writer.hpp"
+#include "burin/gcode/plan.hpp"
 #include "burin/gcode/writers.hpp"
 #include "burin/machine/machine_map.hpp"
 #include "burin/sim/interpret.hpp"
