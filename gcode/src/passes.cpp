@@ -107,6 +107,27 @@ std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double 
   return out;
 }
 
+std::vector<char> ring_joins(const Mark& mark, double nib, int passes_option) {
+  std::vector<char> out;
+  const Spine sp = clean_spine(mark);
+  if (sp.p.size() < 2) return out;
+  const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
+  if (!(w_max > 0)) return {0};
+  std::vector<int> pass;
+  const std::vector<Piece> pieces =
+      all_pieces(sp, w_max, nib, passes_option, mark.passes_follow_width, &pass);
+  const pass_core::SpineView view{sp.p.data(), sp.w.data(), sp.s.data(), sp.p.size()};
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    std::size_t next = i + 1;  // the next piece of pass[i], the first after the last
+    if (next == pieces.size() || pass[next] != pass[i])
+      while (next > 0 && pass[next - 1] == pass[i]) --next;
+    const Piece &a = pieces[i], &b = pieces[next];
+    out.push_back(next != i && pass_core::join_inside(view, a.points.back(), a.s1, b.points.front(),
+                                                      b.s0, w_max, nib));
+  }
+  return out;
+}
+
 namespace {
 
 // Piece p cut at arc length `at` (strictly inside it): the part before, then the part after.

@@ -19,44 +19,67 @@ namespace burin::gcode {
 namespace {
 
 // The pen-down paths of one mark, drawn one after the other: the passes form one unit with two
-// free ends, reversible as a whole (serpentine order from mark_passes). A closed unit holds one
-// closed pass per path instead, and is entered at any point of its first pass (enter_loop).
+// free ends, reversible as a whole (serpentine order from mark_passes). A closed unit holds its
+// passes as rings instead, the first a closed path, and is entered at any point of that first
+// ring (enter_loop).
 struct MarkUnit {
   int mark = -1;
   std::vector<PenPath> paths;
   bool closed = false;
+  // Closed unit: ring j is paths[ring_begin[j]] up to the next ring's begin. A whole ring is one
+  // closed path; a broken ring (a pass the width leaves out somewhere) its drawn arcs in order
+  // along the spine.
+  std::vector<std::size_t> ring_begin;
+  std::vector<char> join_next;  // per path of a broken ring: pen down to the ring's next arc
   Vec2 start() const { return paths.front().points.front(); }
   std::size_t start_size() const { return paths.front().points.size(); }
   Vec2 end() const { return paths.back().points.back(); }
+  bool whole_rings() const { return ring_begin.size() == paths.size(); }
   void reverse() {
     std::reverse(paths.begin(), paths.end());
     for (PenPath& p : paths) reverse_path(p);
   }
-  // Closed unit: every pass starts and ends at its point nearest where the previous one ended
-  // (the first at vertex `entry`), passes alternating direction; each pass is cut there into
-  // two paths, the second joined to the first (its ends are within the merge tolerance), so the
-  // drawn segments stay exactly the pass's own. A hop between passes no longer than
-  // `join_hop` (mm, the nib) keeps the pen down: the passes' ink overlaps there.
+  // Closed unit: every ring starts and ends at its point nearest where the previous one ended
+  // (the first at vertex `entry`), rings alternating direction; each ring is cut there, the
+  // parts after the cut first, so the drawn segments stay exactly the pass's own. A whole
+  // ring's second part is joined to the first (its ends are within the merge tolerance); a
+  // broken ring's arcs follow one another, the pen down over a gap where the move stays inside
+  // the outline (join_next), else lifted (the merge tolerance still joins arcs that touch). A
+  // hop between rings no longer than `join_hop` (mm, the nib) keeps the pen down: the passes'
+  // ink overlaps there.
   void enter_loop(std::size_t entry, double join_hop) {
     std::vector<PenPath> out;
     Vec2 at = paths.front().points[entry];
-    for (std::size_t j = 0; j < paths.size(); ++j) {
-      const PenPath& p = paths[j];
-      std::size_t v = 0;
-      for (std::size_t i = 1; i < p.points.size(); ++i)
-        if (distance(p.points[i], at) < distance(p.points[v], at)) v = i;
-      if (j == 0) v = entry;
-      PenPath head = slice(p, v, p.points.size() - 1), tail = slice(p, 0, v);
-      if (j % 2) {  // the way back: v -> start, then end -> v
-        reverse_path(head), reverse_path(tail);
-        std::swap(head, tail);
+    for (std::size_t j = 0; j < ring_begin.size(); ++j) {
+      const std::size_t b = ring_begin[j];
+      const std::size_t e = j + 1 < ring_begin.size() ? ring_begin[j + 1] : paths.size();
+      std::size_t piece = b, v = entry;
+      if (j > 0) nearest_vertex(b, e, at, piece, v);
+      const PenPath& p = paths[piece];
+      std::vector<PenPath> ring{slice(p, v, p.points.size() - 1)};
+      std::vector<std::size_t> from{piece};  // which arc each part is
+      for (std::size_t k = piece + 1; k < e; ++k) ring.push_back(paths[k]), from.push_back(k);
+      for (std::size_t k = b; k < piece; ++k) ring.push_back(paths[k]), from.push_back(k);
+      ring.push_back(slice(p, 0, v)), from.push_back(piece);
+      // Pen down into a part from the one drawn before it: a whole ring's two parts meet; a
+      // broken ring's part t follows arc from[t - 1] going forward (that arc's join_next), and
+      // on the way back, reversed, it follows the part after it: from[t]'s own join_next.
+      std::vector<char> down(ring.size(), e - b == 1);
+      if (e - b > 1)
+        for (std::size_t t = 0; t < ring.size(); ++t)
+          down[t] = j % 2 ? join_next[from[t]] : t > 0 && join_next[from[t - 1]];
+      if (j % 2) {  // the way back
+        std::reverse(ring.begin(), ring.end());
+        std::reverse(down.begin(), down.end());
+        for (PenPath& q : ring) reverse_path(q);
       }
       bool first = true;
-      for (PenPath* q : {&head, &tail}) {
-        if (q->points.size() < 2) continue;
-        q->joined = !first || (j > 0 && distance(at, q->points.front()) <= join_hop);
+      for (std::size_t t = 0; t < ring.size(); ++t) {
+        PenPath& q = ring[t];
+        if (q.points.size() < 2) continue;
+        q.joined = first ? j > 0 && distance(at, q.points.front()) <= join_hop : down[t] != 0;
         first = false;
-        out.push_back(std::move(*q));
+        out.push_back(std::move(q));
       }
       at = p.points[v];
     }
@@ -64,6 +87,15 @@ struct MarkUnit {
   }
 
  private:
+  // The point of paths[b, e) nearest `at` (the first of equals).
+  void nearest_vertex(std::size_t b, std::size_t e, Vec2 at, std::size_t& piece,
+                      std::size_t& v) const {
+    double best = distance(paths[b].points.front(), at);
+    piece = b, v = 0;
+    for (std::size_t k = b; k < e; ++k)
+      for (std::size_t i = 0; i < paths[k].points.size(); ++i)
+        if (const double d = distance(paths[k].points[i], at); d < best) best = d, piece = k, v = i;
+  }
   static void reverse_path(PenPath& p) {
     std::reverse(p.points.begin(), p.points.end());
     std::reverse(p.z.begin(), p.z.end());
@@ -89,23 +121,44 @@ PenPath pressure_path(const Mark& m, const MachineProfile& machine, double wides
   return p;
 }
 
-// A mark whose spine ends meet (within the merge tolerance) and whose every pass is itself
-// closed: the passes as closed paths, in pass order.
+// A mark whose spine ends meet (within the merge tolerance) and one of whose passes is itself
+// closed: its passes as rings, that one first, then the others in pass order. A pass whose
+// width dips below its threshold somewhere is a broken ring (its arcs); a loop whose every
+// pass is broken is not a closed unit (no ring to enter anywhere and leave where entered).
 bool closed_passes(const Mark& m, double nib, const MachineProfile& machine,
-                   const PlanOptions& options, std::vector<PenPath>& out) {
+                   const PlanOptions& options, MarkUnit& unit) {
   if (m.points.size() < 4) return false;
   const Vec2 a{m.points.front().x, m.points.front().y}, b{m.points.back().x, m.points.back().y};
   if (distance(a, b) > machine.merge_tolerance) return false;
-  std::vector<PenPath> passes;  // filled apart: `out` stays untouched unless it is a loop
+  struct Arc {
+    Polyline line;
+    bool join_next;  // pen down to the next arc of its ring
+  };
+  std::vector<std::vector<Arc>> rings;  // per pass, its pieces along the spine
+  const std::vector<char> joins = ring_joins(m, nib, options.passes);
+  int last_pass = -1;
+  std::size_t i = 0;
   for (auto& [k, line] : mark_pass_pieces(m, nib, options.passes)) {
-    if (line.size() < 4 || distance(line.front(), line.back()) > machine.merge_tolerance)
-      return false;
-    PenPath p;
-    p.points = std::move(line);
-    passes.push_back(std::move(p));
+    if (k != last_pass) rings.emplace_back(), last_pass = k;
+    rings.back().push_back({std::move(line), i < joins.size() && joins[i] != 0});
+    ++i;
   }
-  if (passes.empty()) return false;
-  out = std::move(passes);
+  auto whole = [&](const std::vector<Arc>& r) {
+    return r.size() == 1 && r[0].line.size() >= 4 &&
+           distance(r[0].line.front(), r[0].line.back()) <= machine.merge_tolerance;
+  };
+  const auto first = std::find_if(rings.begin(), rings.end(), whole);
+  if (first == rings.end()) return false;
+  std::rotate(rings.begin(), first, first + 1);  // the entry ring first, the rest in order
+  for (std::vector<Arc>& r : rings) {
+    unit.ring_begin.push_back(unit.paths.size());
+    for (Arc& arc : r) {
+      PenPath p;
+      p.points = std::move(arc.line);
+      unit.paths.push_back(std::move(p));
+      unit.join_next.push_back(arc.join_next);
+    }
+  }
   return true;
 }
 
@@ -117,7 +170,7 @@ MarkUnit plan_mark(const Mark& m, int index, const MachineProfile& machine,
   if (options.z_pressure) {
     PenPath p = pressure_path(m, machine, widest);
     if (!p.points.empty()) unit.paths.push_back(std::move(p));
-  } else if (closed_passes(m, nib, machine, options, unit.paths)) {
+  } else if (closed_passes(m, nib, machine, options, unit)) {
     unit.closed = true;
   } else {
     for (Polyline& line : mark_passes(m, nib, options.passes)) {
@@ -129,7 +182,7 @@ MarkUnit plan_mark(const Mark& m, int index, const MachineProfile& machine,
   // A loop's passes correspond point for point (offsets of one spine): keep the same points in
   // all of them, so a loop entered anywhere steps to the next pass straight across the mark.
   std::vector<char> keep;
-  bool joint = unit.closed;
+  bool joint = unit.closed && unit.whole_rings();
   for (const PenPath& p : unit.paths) joint = joint && p.points.size() == unit.start_size();
   if (joint)
     for (const PenPath& p : unit.paths) {

@@ -160,8 +160,8 @@ TEST(Travel, ConcentricLoopsAreEnteredWhereThePenIs) {
   EXPECT_EQ(m.pen_paths, std::size_t(rings)) << "the two passes of a ring join pen-down";
 }
 
-// A closed mark whose outer pass is broken (a thin stretch) is not a loop unit: it is planned
-// like an open mark, every pass drawn once.
+// A closed mark whose outer pass is broken (a thin stretch) is still a loop (its centre pass is
+// a whole ring), and every pass is drawn once.
 TEST(Travel, AClosedMarkWithABrokenPassIsDrawnOnce) {
   Mark m;
   const double r = 10, circumference = 2 * 3.141592653589793 * r;
@@ -173,6 +173,36 @@ TEST(Travel, AClosedMarkWithABrokenPassIsDrawnOnce) {
   const Plan plan = plan_marks({m}, load_machine_profile("grbl-z-axis"), PlanOptions{});
   EXPECT_GT(plan.stats.pen_down_mm, 1.8 * circumference);  // centre pass + most of the outer
   EXPECT_LT(plan.stats.pen_down_mm, 2.1 * circumference) << "a pass drawn twice";
+}
+
+// A closed ring whose outer pass the width leaves out along a stretch (0.52 mm, 0.3 mm there:
+// two passes of the 0.4 mm nib, the outer one broken) is entered at its point nearest the pen,
+// wherever its seed is: the pen goes down within a pass spacing of the ring's nearest point to
+// the machine origin (from where the program starts), for seeds all round the ring. Entered at
+// the seed instead, the pen would go down up to a diameter (20 mm) further away.
+TEST(Travel, AClosedRingWithABrokenPassIsEnteredNearestThePen) {
+  const MachineProfile machine = load_machine_profile("grbl-z-axis");
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    Mark m;
+    const double seed = 1.5707963267948966 * quarter;
+    for (int i = 0; i <= 180; ++i) {
+      const double a = seed + 6.283185307179586 * i / 180;
+      m.points.push_back(
+          {60 + 10 * std::cos(a), 60 + 10 * std::sin(a), i > 100 && i < 110 ? 0.3 : 0.52});
+    }
+    m.points.back().x = m.points.front().x, m.points.back().y = m.points.front().y;
+    std::vector<std::string> lines;
+    for (const OutputLine& l : write_gcode(test::plan_on({m}, machine, "A4"), machine))
+      lines.push_back(l.text);
+    const test::ReadProgram r = test::read_gcode(lines, machine);
+    ASSERT_FALSE(r.strokes.empty());
+    double nearest = 1e300;
+    for (const auto& stroke : r.strokes)
+      for (Vec2 p : stroke) nearest = std::min(nearest, distance(p, {0, 0}));
+    EXPECT_LE(distance(r.strokes.front().front(), {0, 0}), nearest + 0.15)
+        << "seed at " << 90 * quarter << " degrees: the ring was not entered nearest the pen";
+    EXPECT_LE(r.strokes.size(), 2u) << "the outer pass hops the thin stretch pen-down";
+  }
 }
 
 // Two passes (0.52 mm mark, 0.4 mm nib) with a narrow waist in the middle: the outer pass

@@ -27,6 +27,10 @@ std::vector<Polyline> mark_passes(const core::Mark& mark, double nib_width, int 
 // The same passes before chaining: (pass index k, drawn stretch), in pass order.
 std::vector<std::pair<int, Polyline>> mark_pass_pieces(const core::Mark& mark, double nib_width,
                                                        int passes_option);
+// Per piece of mark_pass_pieces(): whether the straight pen-down move from its end to the start
+// of the next piece of the same pass (the first after the last: a closed mark's pass goes round)
+// keeps its centre line inside the mark's outline.
+std::vector<char> ring_joins(const core::Mark& mark, double nib_width, int passes_option);
 
 // Polyline offset by `offset` mm along the left normals (per-vertex offsets), with the offset
 // clamped to the local radius of curvature on the inner side and loops cut out.
