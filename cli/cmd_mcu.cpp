@@ -151,8 +151,9 @@ void print_run(const McuRun& run, int icount_shift) {
 }
 
 void run_unpack(const UnpackArgs& args) {
-  const std::vector<std::string> names = job_shape_names(read_binary(args.job), args.job);
-  const McuRun run = decode_frames(read_binary(args.reply), names, args.reply);
+  const std::vector<std::uint8_t> job = read_binary(args.job);
+  const McuRun run = decode_frames(read_binary(args.reply), job_shape_names(job, args.job),
+                                   args.reply, job_shapes_follow_width(job, args.job));
   if (run.job_status != JobStatus::ok)
     throw InputError(args.reply, "",
                      std::string("the firmware refused the job: ") + describe(run.job_status));

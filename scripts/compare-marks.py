@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares two marks JSON files (docs/firmware.md, "Same marks as the host"): the same marks in
-the same order, each with the same shape and point count, every x, y and width within a
-tolerance (mm). Prints the largest difference; exits 1 on a mismatch, 2 on unreadable input."""
+the same order, each with the same shape, point count and passes_follow_width, every x, y and
+width within a tolerance (mm). Prints the largest difference; exits 1 on a mismatch, 2 on
+unreadable input."""
 import json
 import sys
 
@@ -29,6 +30,11 @@ def main():
         if ma["shape"] != mb["shape"] or len(ma["points"]) != len(mb["points"]):
             print(f"mark {i}: shape/point count differ: {ma['shape']} {len(ma['points'])} vs "
                   f"{mb['shape']} {len(mb['points'])}")
+            sys.exit(1)
+        # A tone shape's marks say their passes follow the width (docs/tone.md); absent: false.
+        fa, fb = (m.get("passes_follow_width", False) for m in (ma, mb))
+        if fa != fb:
+            print(f"mark {i}: passes_follow_width differs: {fa} vs {fb}")
             sys.exit(1)
         for pa, pb in zip(ma["points"], mb["points"]):
             worst = max(worst, *(abs(u - v) for u, v in zip(pa, pb)))

@@ -51,6 +51,7 @@ HostShapeView::HostShapeView(const HatchingShape& s) {
     if (!r.ordinary() && s.barrier_roles.size() == s.barriers.size())
       view_.barrier_roles = s.barrier_roles.data();
   view_.step = s.step;
+  view_.passes_follow_width = s.passes_follow_width;
 }
 
 std::size_t engine_bytes_needed(const HatchingShape& shape, const EngineOptions& options) {

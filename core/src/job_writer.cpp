@@ -111,7 +111,8 @@ std::size_t palette_bytes(const Palette& p, GridCoding coding) {
 
 // One grid in its smallest exact coding: uniform, dec32, else a palette where that is smaller
 // than f64 (only grids no decimal coding fits, so jobs of typed-in fields keep their bytes).
-void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride) {
+void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride,
+              std::uint8_t flags = 0) {
   bool uniform = n > 0;
   for (std::size_t i = 1; i < n && uniform; ++i) uniform = same_bits(v[i * stride], v[0]);
   const int k = uniform ? -1 : exact_decimals(v, n, stride);
@@ -126,7 +127,8 @@ void put_grid(Out& out, const double* v, std::size_t n, std::size_t stride) {
   const bool palette = coding == GridCoding::palette8 || coding == GridCoding::palette16;
   out.put(static_cast<std::uint8_t>(coding));
   out.put(static_cast<std::uint8_t>(k >= 0 ? k : 0));
-  out.put(std::uint16_t{0});
+  out.put(flags);
+  out.put(std::uint8_t{0});
   out.put(std::uint32_t(palette ? pal.entries.size() : 0));
   if (palette) {
     for (double e : pal.entries) out.put(e);
@@ -188,7 +190,8 @@ void put_shape(Out& out, const HatchingShape& s, double step, std::uint8_t grids
   for (char c : s.name) out.put(c);
   out.put('\0');
   out.pad8();
-  put_grid(out, s.width.values.data(), s.width.values.size(), 1);
+  put_grid(out, s.width.values.data(), s.width.values.size(), 1,
+           s.passes_follow_width ? kJobWidthPassesFollow : 0);
   put_grid(out, s.spacing.values.data(), s.spacing.values.size(), 1);
   const std::size_t n = s.direction.values.size();
   const Tensor* t = s.direction.values.data();

@@ -122,7 +122,10 @@ void write_marks_json(std::ostream& out, const std::vector<Mark>& marks) {
   for (std::size_t m = 0; m < marks.size(); ++m) {
     // One string per mark: a stream insertion per number cost more than the number itself.
     std::string text = m ? ",\n" : "\n";
-    text += "{\"shape\": " + json(marks[m].shape).dump() + ", \"points\": [";
+    text += "{\"shape\": " + json(marks[m].shape).dump();
+    // Only when set: files of marks that do not follow the width keep their bytes.
+    if (marks[m].passes_follow_width) text += ", \"passes_follow_width\": true";
+    text += ", \"points\": [";
     const auto& pts = marks[m].points;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       text += i ? ", [" : "[";
@@ -154,11 +157,19 @@ std::vector<Mark> parse_marks_json(const std::string& text, const std::string& f
   for (std::size_t m = 0; m < doc["marks"].size(); ++m) {
     const json& jm = doc["marks"][m];
     const std::string at = "/marks/" + std::to_string(m);
-    if (!jm.is_object() || jm.size() != 2 || !jm.contains("shape") || !jm["shape"].is_string() ||
-        !jm.contains("points") || !jm["points"].is_array())
-      fail(file, at, "expected {\"shape\": NAME, \"points\": [[x, y, width], ...]}");
+    const bool has_follow = jm.is_object() && jm.contains("passes_follow_width");
+    if (!jm.is_object() || jm.size() != (has_follow ? 3u : 2u) || !jm.contains("shape") ||
+        !jm["shape"].is_string() || !jm.contains("points") || !jm["points"].is_array())
+      fail(file, at,
+           "expected {\"shape\": NAME, \"points\": [[x, y, width], ...]} and optionally "
+           "\"passes_follow_width\": true or false");
     Mark mark;
     mark.shape = jm["shape"].get<std::string>();
+    if (has_follow) {
+      if (!jm["passes_follow_width"].is_boolean())
+        fail(file, at + "/passes_follow_width", "expected true or false");
+      mark.passes_follow_width = jm["passes_follow_width"].get<bool>();
+    }
     for (std::size_t i = 0; i < jm["points"].size(); ++i) {
       const json& p = jm["points"][i];
       const std::string pat = at + "/points/" + std::to_string(i);

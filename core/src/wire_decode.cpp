@@ -65,13 +65,19 @@ std::string type_letters() {
   return s;
 }
 
-void decode_mark(const std::uint8_t* p, const std::uint32_t* v,
-                 const std::vector<std::string>& names, McuRun& run, const std::string& source,
-                 std::size_t offset) {
+// What a mark takes from its shape in the job.
+struct JobNames {
+  const std::vector<std::string>& names;
+  const std::vector<bool>& follow_width;
+};
+
+void decode_mark(const std::uint8_t* p, const std::uint32_t* v, const JobNames& job, McuRun& run,
+                 const std::string& source, std::size_t offset) {
   using namespace wire::mark_field;
-  need(v[shape] < names.size(), source, offset, "a shape index the job has");
+  need(v[shape] < job.names.size(), source, offset, "a shape index the job has");
   Mark m;
-  m.shape = names[v[shape]];
+  m.shape = job.names[v[shape]];
+  m.passes_follow_width = v[shape] < job.follow_width.size() && job.follow_width[v[shape]];
   m.shape_index = static_cast<int>(v[shape]);
   m.pen = static_cast<int>(v[pen]);
   m.points.resize(v[points]);
@@ -82,7 +88,7 @@ void decode_mark(const std::uint8_t* p, const std::uint32_t* v,
 }
 
 void decode_payload(wire::FrameType type, const std::uint8_t* p, std::size_t n,
-                    const std::vector<std::string>& names, McuRun& run, const std::string& source,
+                    const JobNames& names, McuRun& run, const std::string& source,
                     std::size_t offset) {
   const wire::FrameLayout* f = wire::find_layout(type);
   need(f != nullptr, source, offset, "a frame type " + type_letters());
@@ -145,7 +151,8 @@ void decode_payload(wire::FrameType type, const std::uint8_t* p, std::size_t n,
 }  // namespace
 
 McuRun decode_frames(const std::vector<std::uint8_t>& bytes, const std::vector<std::string>& names,
-                     const std::string& source) {
+                     const std::string& source, const std::vector<bool>& shapes_follow_width) {
+  const JobNames job{names, shapes_follow_width};
   McuRun run;
   std::size_t i = 0;
   while (i < bytes.size() && !run.ended) {
@@ -157,15 +164,18 @@ McuRun decode_frames(const std::vector<std::uint8_t>& bytes, const std::vector<s
     const std::uint8_t* body = &bytes[i + 1];
     const std::uint32_t crc = crc32_update(0, body, 5 + std::size_t(n));
     need(crc == get_u32(body + 5 + n), source, i, "a frame whose CRC-32 matches");
-    decode_payload(static_cast<wire::FrameType>(body[0]), body + 5, n, names, run, source, i);
+    decode_payload(static_cast<wire::FrameType>(body[0]), body + 5, n, job, run, source, i);
     i += wire::kFrameOverhead + n;
   }
   need(run.ended, source, i, "an end frame ('E'): the firmware stopped before finishing");
   return run;
 }
 
-std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
-                                         const std::string& source) {
+namespace {
+// Calls each(ShapeView) for every shape of a job check_job() accepts; throws InputError
+// naming `source` otherwise.
+template <class Each>
+void each_job_shape(const std::vector<std::uint8_t>& job, const std::string& source, Each each) {
   // check_job needs an 8-aligned buffer; a vector of doubles is one.
   std::vector<double> aligned((job.size() + 7) / 8);
   std::memcpy(aligned.data(), job.data(), job.size());
@@ -173,11 +183,24 @@ std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
   JobHeader h;
   const JobStatus st = check_job(b, job.size(), h);
   if (st != JobStatus::ok) throw InputError(source, "", describe(st));
-  std::vector<std::string> names;
   JobShapes shapes(b, h);
   ShapeView v;
-  while (shapes.next(v)) names.emplace_back(v.name);
+  while (shapes.next(v)) each(v);
+}
+}  // namespace
+
+std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
+                                         const std::string& source) {
+  std::vector<std::string> names;
+  each_job_shape(job, source, [&](const ShapeView& v) { names.emplace_back(v.name); });
   return names;
+}
+
+std::vector<bool> job_shapes_follow_width(const std::vector<std::uint8_t>& job,
+                                          const std::string& source) {
+  std::vector<bool> follow;
+  each_job_shape(job, source, [&](const ShapeView& v) { follow.push_back(v.passes_follow_width); });
+  return follow;
 }
 
 }  // namespace burin::core

@@ -148,7 +148,7 @@ void GcodeOut::end_path() {
   text(g_.pen_up);
 }
 
-void GcodeOut::draw_passes(std::size_t n, double w_max) {
+void GcodeOut::draw_passes(std::size_t n, double w_max, bool follow_width) {
   const pass_core::SpineView view{p_, w_, s_, n};
   struct Sink {  // pass_core::Chain's pen-down paths, as lines
     GcodeOut& out;
@@ -157,18 +157,19 @@ void GcodeOut::draw_passes(std::size_t n, double w_max) {
     void end() { out.end_path(); }
   } sink{*this};
   // Cannot overflow within pass_core's bounds; a status if it does.
-  if (!pass_core::chain_passes(view, w_max, g_.nib_width, g_.passes_option, scratch_, pieces_,
-                               sink))
+  if (!pass_core::chain_passes(view, w_max, g_.nib_width, g_.passes_option, scratch_, pieces_, sink,
+                               follow_width))
     status_ = GcodeStatus::mark_too_long;
 }
 
-void GcodeOut::mark(const MarkView& m) {
+void GcodeOut::mark(const MarkView& m, bool passes_follow_width) {
   if (status_ != GcodeStatus::ok) return;
   if (m.count > longest_) longest_ = static_cast<std::uint32_t>(m.count);
   mark_.clear();
   for (std::size_t i = 0; i < m.count; ++i) {
     const Vec2 v = apply_affine(g_.place, {m.points[i].x, m.points[i].y});
-    if (mark_.push_back({v.x, v.y, m.points[i].width * g_.width_scale}) != FixedStatus::ok) {
+    if (mark_.push_back({v.x, v.y, ink_width(m.points[i].width) * g_.width_scale}) !=
+        FixedStatus::ok) {
       status_ = GcodeStatus::mark_too_long;
       return;
     }
@@ -184,7 +185,7 @@ void GcodeOut::mark(const MarkView& m) {
     end_path();
     return;
   }
-  draw_passes(n, w_max);
+  draw_passes(n, w_max, passes_follow_width);
 }
 
 GcodeStatus GcodeOut::finish() {

@@ -16,13 +16,21 @@
 
 namespace burin::fw {
 
+// A negative width (a tone layer's cells where it is not needed) means no ink, like 0: the
+// host's rule (owned_mark(), core/src/hatch.cpp), so the MCU's marks and passes are the host's.
+inline double ink_width(double w) {
+  return w < 0 ? 0.0 : w;
+}
+
 class GcodeOut {
  public:
   // Bytes of pass buffers a job's section asks for (8-aligned).
   static std::size_t bytes_needed(const core::JobGcode& g);
   // Carves the buffers from [memory, memory + bytes) and sends the start lines.
   core::wire::GcodeStatus begin(const core::JobGcode& g, std::uint8_t* memory, std::size_t bytes);
-  void mark(const core::MarkView& m);  // nothing once a status other than ok is set
+  // Nothing once a status other than ok is set. `passes_follow_width`: the mark's shape's flag
+  // (ShapeView::passes_follow_width), as the host planner reads it from Mark.
+  void mark(const core::MarkView& m, bool passes_follow_width);
   // Sends the end lines (when ok) and the 'C' frame; returns the status.
   core::wire::GcodeStatus finish();
 
@@ -31,7 +39,7 @@ class GcodeOut {
   void begin_path();
   void point(Vec2 sheet);
   void end_path();
-  void draw_passes(std::size_t n, double w_max);
+  void draw_passes(std::size_t n, double w_max, bool follow_width);
   void text(const char* lines);                          // profile lines, as they are
   void move(const char* word, Vec2 sheet, double feed);  // one G0/G1 line
   void send_line();

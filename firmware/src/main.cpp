@@ -76,20 +76,21 @@ void send_end(FirmwareStatus st, const Totals& t, std::uint32_t ticks) {
   const fw::Frame f(FrameType::end, head);
 }
 
+// `context` is the ShapeView being hatched; the mark names its index (EngineOptions).
 void emit_mark(void* context, const MarkView& m) {
+  const auto& shape = *static_cast<const ShapeView*>(context);
   if (gcode_mode) {
-    gcode_out.mark(m);
+    gcode_out.mark(m, shape.passes_follow_width);
     return;
   }
   const auto count = static_cast<std::uint32_t>(m.count);
-  const std::uint32_t head[wire::mark_field::count] = {
-      static_cast<std::uint16_t>(*static_cast<const int*>(context)),
-      static_cast<std::uint16_t>(m.pen), count};
+  const std::uint32_t head[wire::mark_field::count] = {static_cast<std::uint16_t>(m.shape_index),
+                                                       static_cast<std::uint16_t>(m.pen), count};
   fw::Frame f(FrameType::mark, head, count * wire::kPointBytes);
   for (std::size_t i = 0; i < m.count; ++i) {
     f.f32(static_cast<float>(m.points[i].x));
     f.f32(static_cast<float>(m.points[i].y));
-    f.f32(static_cast<float>(m.points[i].width));
+    f.f32(static_cast<float>(fw::ink_width(m.points[i].width)));
   }
 }
 
@@ -135,7 +136,7 @@ FirmwareStatus hatch_job(const JobHeader& h, Totals& totals) {
     const std::size_t needed = engine_bytes_needed(shape, eo);
     // A shape larger than the arena comes back as arena_exhausted: run_engine checks.
     const EngineRun run =
-        run_engine(shape, eo, arena, sizeof arena - gcode_bytes(), {&emit_mark, &index});
+        run_engine(shape, eo, arena, sizeof arena - gcode_bytes(), {&emit_mark, &shape});
     if (run.status != EngineStatus::ok) result = FirmwareStatus::engine_failed;
     if (run.arena_used > totals.arena_used)
       totals.arena_used = static_cast<std::uint32_t>(run.arena_used);

@@ -359,7 +359,8 @@ TEST(Job, RepeatingComputedGridsGoAsPalettesExactly) {
   EXPECT_EQ(status_with(first_index, 39), JobStatus::ok);
   EXPECT_EQ(status_with(width + 4, 0), JobStatus::bad_record);
   EXPECT_EQ(status_with(width + 5, 1), JobStatus::bad_record);  // 296 entries in a u8 palette
-  EXPECT_EQ(status_with(width + 2, 1), JobStatus::bad_record);  // reserved byte
+  EXPECT_EQ(status_with(width + 2, 2), JobStatus::bad_record);  // a flag no reader knows
+  EXPECT_EQ(status_with(width + 3, 1), JobStatus::bad_record);  // reserved byte
 }
 
 // Random grids of every kind — decimals of 0 to 12 places, arbitrary doubles, constants,

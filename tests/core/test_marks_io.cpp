@@ -59,6 +59,31 @@ TEST(MarksJson, RoundTripKeepsShapesAndPointsToATenthOfAMicron) {
   EXPECT_EQ(again.str(), out.str());
 }
 
+// The flag is written only when set (other files keep their bytes) and read back; a file
+// without it reads as false.
+TEST(MarksJson, PassesFollowWidthIsKeptAndOptional) {
+  std::vector<Mark> marks{straight_mark(0, 0.8), straight_mark(0.3, 0.3)};
+  marks[1].passes_follow_width = true;
+  std::ostringstream out;
+  write_marks_json(out, marks);
+  EXPECT_EQ(out.str().find("passes_follow_width"), out.str().rfind("passes_follow_width"));
+  const std::vector<Mark> back = parse_marks_json(out.str(), "m.json");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_FALSE(back[0].passes_follow_width);
+  EXPECT_TRUE(back[1].passes_follow_width);
+  EXPECT_FALSE(parse_marks_json(R"({"burin": 1, "marks": [{"shape": "a", "points": []}]})", "m")
+                   .at(0)
+                   .passes_follow_width);
+  try {
+    parse_marks_json(
+        R"({"burin": 1, "marks": [{"shape": "a", "passes_follow_width": 1, "points": []}]})",
+        "m.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "/marks/0/passes_follow_width");
+  }
+}
+
 TEST(MarksJson, BadFilesNameThePlace) {
   try {
     parse_marks_json(R"({"burin": 1, "marks": [{"shape": "a", "points": [[1, 2]]}]})", "m.json");

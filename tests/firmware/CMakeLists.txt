@@ -13,7 +13,8 @@ set(scenes
   barrier-taper ${PROJECT_SOURCE_DIR}/configs/scenes/barrier-taper.json
   choppiness ${PROJECT_SOURCE_DIR}/configs/scenes/choppiness.json
   soft-mask ${PROJECT_SOURCE_DIR}/configs/scenes/soft-mask.json
-  critical-points ${PROJECT_SOURCE_DIR}/configs/scenes/critical-points.json)
+  critical-points ${PROJECT_SOURCE_DIR}/configs/scenes/critical-points.json
+  tone-ramp-50mm ${PROJECT_SOURCE_DIR}/tests/data/firmware/tone-ramp-50mm.json)
 
 if(BURIN_ARM_GXX AND BURIN_QEMU_ARM AND BURIN_PYTHON3)
   include(ExternalProject)
@@ -74,6 +75,9 @@ burin_fw_test(gcode-default-servo gcode ${PROJECT_SOURCE_DIR}/configs/scenes/def
   generic-grbl-servo)
 burin_fw_test(gcode-default-z-axis gcode ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
   grbl-z-axis)
+# A tone shape (docs/tone.md): its passes follow the width on the MCU as on the host.
+burin_fw_test(gcode-tone-ramp-servo gcode
+  ${PROJECT_SOURCE_DIR}/tests/data/firmware/tone-ramp-50mm.json generic-grbl-servo)
 # Pass buffers smaller than the longest mark: the co-processor's status, not a crash.
 burin_fw_test(gcode-buffer-too-small gcode-small ${PROJECT_SOURCE_DIR}/configs/scenes/default.json
   generic-grbl-servo)

@@ -2,10 +2,13 @@
 // constant patches, hatched, planned and drawn by the raster, against the target blurred alike.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
+#include "burin/core/marks_io.hpp"
 #include "burin/core/tone_target.hpp"
 
 #include "tone_support.hpp"
@@ -114,6 +117,58 @@ TEST(Tone, OnlyToneShapesPassesFollowTheWidth) {
   ASSERT_FALSE(untoned.empty());
   for (const Mark& m : toned) EXPECT_TRUE(m.passes_follow_width) << m.shape;
   for (const Mark& m : untoned) EXPECT_FALSE(m.passes_follow_width) << m.shape;
+}
+
+// Greatest distance of a point of `a` from the polyline `b`.
+double farthest_from(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double worst = 0;
+  for (const Vec2& p : a) {
+    double near = b.empty() ? HUGE_VAL : distance(p, b[0]);
+    for (std::size_t j = 1; j < b.size(); ++j) {
+      const Vec2 u = b[j] - b[j - 1];
+      const double len2 = dot(u, u);
+      const double t = len2 > 0 ? std::clamp(dot(p - b[j - 1], u) / len2, 0.0, 1.0) : 0;
+      near = std::min(near, distance(p, b[j - 1] + u * t));
+    }
+    worst = std::max(worst, near);
+  }
+  return worst;
+}
+
+// A tone shape's marks through a marks file (burin hatch -o marks.json, read back) plan as the
+// hatched marks do: the file keeps Mark::passes_follow_width. Without it the passes would sit
+// where a plain mark's do, which the last check shows the comparison would catch.
+TEST(Tone, MarksFileKeepsThePassesFollowingTheWidth) {
+  const std::string scene =
+      R"({"burin":1,"canvas":{"width":100,"height":100},"shapes":[{"name":"p","mask":[[[10,10],[60,10],[60,60],[10,60]]],"width":0.3,"spacing":2,"direction":30,"ops":[{"op":"tone","cell":5,"nib":0.3,"drive":"width","tones":[[0.1,0.3,0.5,0.7,0.9]]}]}]})";
+  const std::vector<Mark> direct = hatch_scene(parse_scene_json(scene, "t.json"), HatchOptions{});
+  ASSERT_FALSE(direct.empty());
+  std::ostringstream file;
+  write_marks_json(file, direct);
+  const std::vector<Mark> back = parse_marks_json(file.str(), "marks.json");
+  std::vector<Mark> flagless = back;
+  for (Mark& m : flagless) m.passes_follow_width = false;
+  gcode::PlanOptions po;
+  po.improve = false;
+  MachineProfile profile = tone_test::servo_profile();
+  profile.simplify_tolerance = 0;  // no point kept or dropped by a 0.1 um move
+  const gcode::Plan want = plan_marks(direct, profile, po);
+  // Greatest distance of a pen-down point of one plan from the same path of the other, both
+  // ways, or infinity when their path counts differ. The file rounds to 0.1 um, which may add
+  // or drop a point where a pass starts (on the same line), so points are not paired.
+  auto apart = [&](const gcode::Plan& got) {
+    if (got.paths.size() != want.paths.size()) return HUGE_VAL;
+    double d = 0;
+    for (std::size_t i = 0; i < want.paths.size(); ++i) {
+      const auto &a = want.paths[i].points, &b = got.paths[i].points;
+      d = std::max({d, farthest_from(a, b), farthest_from(b, a)});
+    }
+    return d;
+  };
+  // Within 5 um (a 60th of the nib): where a pass starts or stops, a 0.1 um change of the
+  // width moves the crossing along the spine by that over the width's slope (2 um measured).
+  EXPECT_LT(apart(plan_marks(back, profile, po)), 5e-3);
+  EXPECT_GT(apart(plan_marks(flagless, profile, po)), 0.05);
 }
 
 // Constant patches across the tone range, one to four layers: the plotted mean tone against the

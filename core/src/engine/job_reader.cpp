@@ -88,13 +88,15 @@ enum class Parse { ok, bad_record, bad_value };
 constexpr double kPow10[kJobMaxDecimals + 1] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
 
 // Reads the grid at p (at most `room` bytes) into g; `size` gets its bytes.
+// Byte 2 may hold the bits in `flags_allowed` (the width grid's kJobWidthPassesFollow).
 Parse parse_grid(const std::uint8_t* p, std::uint64_t room, std::uint64_t cells, GridValues& g,
-                 std::uint64_t& size) {
+                 std::uint64_t& size, std::uint8_t flags_allowed) {
   if (room < kJobGridHeaderBytes) return Parse::bad_record;
   const auto coding = static_cast<GridCoding>(p[0]);
   const bool palette = coding == GridCoding::palette8 || coding == GridCoding::palette16;
+  if ((p[2] & ~flags_allowed) != 0) return Parse::bad_record;
   // Bytes 4..7 are the palette's entry count in the palette codings, zero in the others.
-  for (std::size_t i = 2; i < (palette ? 4 : kJobGridHeaderBytes); ++i)
+  for (std::size_t i = 3; i < (palette ? 4 : kJobGridHeaderBytes); ++i)
     if (p[i] != 0) return Parse::bad_record;
   const std::uint8_t* values = p + kJobGridHeaderBytes;
   g = GridValues{};
@@ -172,14 +174,15 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, s
   for (std::size_t gi = 0; gi < grids; ++gi) {
     GridValues& g = grid[gi];
     std::uint64_t n = 0;
-    const Parse p =
-        parse_grid(name + name_bytes + grid_bytes, size - fixed - grid_bytes, cells, g, n);
+    const Parse p = parse_grid(name + name_bytes + grid_bytes, size - fixed - grid_bytes, cells, g,
+                               n, gi == 0 ? kJobWidthPassesFollow : 0);
     if (p != Parse::ok) return p;
     grid_bytes += n;
   }
   const std::uint64_t need = fixed + grid_bytes + curve_bytes(mc, mp) + curve_bytes(bc, bp) +
                              sizeof(BarrierRole) * std::uint64_t(roles);
   if (need != size) return Parse::bad_record;
+  const bool follow_width = (name[name_bytes + 2] & kJobWidthPassesFollow) != 0;
   const std::uint8_t* mask_ends = name + name_bytes + grid_bytes;
   const std::uint8_t* mask_points = mask_ends + pad8(4 * std::uint64_t(mc));
   const std::uint8_t* barrier_ends = mask_points + 16 * std::uint64_t(mp);
@@ -212,6 +215,7 @@ Parse parse_record(const std::uint8_t* b, std::size_t offset, std::size_t end, s
     shape->pen = pen;
     shape->bbox = box;
     shape->step = f64_at(r + 72);
+    shape->passes_follow_width = follow_width;
     shape->cols = cols;
     shape->rows = rows;
     shape->width = grid[0];

@@ -18,7 +18,9 @@
 //    28 u32 barrier curves  32 u32 barrier points  36 u32 barrier roles (0, or = curves)
 //    40 f64 bbox x0 y0 x1 y1 (mm)  72 f64 step (mm)  80 name
 //    then five grids, width, spacing (mm), tensor xx, xy, yy, each an 8-byte grid header
-//      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2..3 zero
+//      0 u8 coding (GridCoding)  1 u8 decimals k (dec32 only, <= 9)  2 u8 flags: zero, but
+//      in the width grid bit 0 (kJobWidthPassesFollow) says the planner's passes follow this
+//      width (HatchingShape::passes_follow_width, tone shapes)  3 zero
 //      4 u32 palette entries n (palette8 / palette16 only, else zero)
 //    and its values: f64[cells], or one f64 (uniform), or i32[cells] padded to 8 (dec32:
 //    value = m / 10^k, correctly rounded; the writer picks it only where that is exact), or
@@ -86,6 +88,9 @@ constexpr std::size_t kJobGridCount = 5;  // width, spacing, tensor xx, xy, yy
 constexpr std::uint8_t kJobGridChoppiness = 1;
 constexpr std::uint8_t kJobGridOpacity = 2;
 constexpr std::size_t kJobGridHeaderBytes = 8;
+// Bit of the width grid's header byte 2: the shape's passes follow the width. A spare byte,
+// so a job with no tone shape keeps its bytes and size; a reader without it refuses the job.
+constexpr std::uint8_t kJobWidthPassesFollow = 1;
 constexpr int kJobMaxDecimals = 9;
 
 // Limits the reader enforces (as the scene loader does), so that no job can make the engine's

@@ -1,6 +1,7 @@
 // Marks files: the engine's output as JSON (exactly {"burin": 1, "marks": [{"shape": "NAME",
-// "points": [[x, y, width], ...]}, ...]} in scene mm) and as an SVG picture of the canvas with
-// every mark drawn as its filled variable-width outline.
+// "points": [[x, y, width], ...]}, ...]} in scene mm, a mark whose passes follow the width,
+// Mark::passes_follow_width, with "passes_follow_width": true after its name) and as an SVG
+// picture of the canvas with every mark drawn as its filled variable-width outline.
 #pragma once
 #include <iosfwd>
 #include <string>

@@ -88,6 +88,9 @@ struct ShapeView {
   PolylineList barriers;                       // open polylines
   const BarrierRole* barrier_roles = nullptr;  // null: all ordinary; else barriers.count roles
   double step = 0;                             // mm; 0 = smallest spacing
+  // The planner's passes follow the local width (HatchingShape::passes_follow_width): the
+  // engine ignores it; the firmware's G-code co-processor plans with it.
+  bool passes_follow_width = false;
   double cell_w() const { return bbox.width() / cols; }
   double cell_h() const { return bbox.height() / rows; }
   BarrierRole barrier_role(std::size_t i) const {

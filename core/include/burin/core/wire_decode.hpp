@@ -40,13 +40,20 @@ struct McuRun {
   }
 };
 
-// Decodes the firmware's reply stream. `shape_names` (from the job) name the marks. Throws
-// InputError naming `source` and the byte offset on a damaged or unknown frame.
+// Decodes the firmware's reply stream. `shape_names` (from the job) name the marks; a mark of
+// shape i gets Mark::passes_follow_width from `shapes_follow_width[i]` (from the job: mark
+// frames do not carry it), false past its end. Throws InputError naming `source` and the byte
+// offset on a damaged or unknown frame.
 McuRun decode_frames(const std::vector<std::uint8_t>& bytes,
-                     const std::vector<std::string>& shape_names, const std::string& source);
+                     const std::vector<std::string>& shape_names, const std::string& source,
+                     const std::vector<bool>& shapes_follow_width = {});
 
 // The shape names of a job check_job() accepts; throws InputError naming `source` otherwise.
 std::vector<std::string> job_shape_names(const std::vector<std::uint8_t>& job,
                                          const std::string& source);
+// Per shape of the job, whether its passes follow the width (ShapeView::passes_follow_width);
+// throws as job_shape_names().
+std::vector<bool> job_shapes_follow_width(const std::vector<std::uint8_t>& job,
+                                          const std::string& source);
 
 }  // namespace burin::core
