@@ -92,29 +92,14 @@ std::vector<Piece> all_pieces(const Spine& sp, double w_max, double nib, int pas
 }
 }  // namespace
 
-std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double nib,
-                                                       int passes_option) {
-  std::vector<std::pair<int, Polyline>> out;
+std::vector<RingPiece> mark_ring_pieces(const Mark& mark, double nib, int passes_option) {
+  std::vector<RingPiece> out;
   const Spine sp = clean_spine(mark);
   if (sp.p.size() < 2) return out;
   const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
-  if (!(w_max > 0)) return {{0, sp.p}};
+  if (!(w_max > 0)) return {{0, sp.p, false}};
   std::vector<int> pass;
   std::vector<Piece> pieces =
-      all_pieces(sp, w_max, nib, passes_option, mark.passes_follow_width, &pass);
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    out.push_back({pass[i], std::move(pieces[i].points)});
-  return out;
-}
-
-std::vector<char> ring_joins(const Mark& mark, double nib, int passes_option) {
-  std::vector<char> out;
-  const Spine sp = clean_spine(mark);
-  if (sp.p.size() < 2) return out;
-  const double w_max = *std::max_element(sp.w.begin(), sp.w.end());
-  if (!(w_max > 0)) return {0};
-  std::vector<int> pass;
-  const std::vector<Piece> pieces =
       all_pieces(sp, w_max, nib, passes_option, mark.passes_follow_width, &pass);
   const pass_core::SpineView view{sp.p.data(), sp.w.data(), sp.s.data(), sp.p.size()};
   for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -122,9 +107,20 @@ std::vector<char> ring_joins(const Mark& mark, double nib, int passes_option) {
     if (next == pieces.size() || pass[next] != pass[i])
       while (next > 0 && pass[next - 1] == pass[i]) --next;
     const Piece &a = pieces[i], &b = pieces[next];
-    out.push_back(next != i && pass_core::join_inside(view, a.points.back(), a.s1, b.points.front(),
-                                                      b.s0, w_max, nib));
+    out.push_back({pass[i],
+                   {},
+                   next != i && pass_core::join_inside(view, a.points.back(), a.s1,
+                                                       b.points.front(), b.s0, w_max, nib)});
   }
+  for (std::size_t i = 0; i < pieces.size(); ++i) out[i].line = std::move(pieces[i].points);
+  return out;
+}
+
+std::vector<std::pair<int, Polyline>> mark_pass_pieces(const Mark& mark, double nib,
+                                                       int passes_option) {
+  std::vector<std::pair<int, Polyline>> out;
+  for (RingPiece& p : mark_ring_pieces(mark, nib, passes_option))
+    out.push_back({p.pass, std::move(p.line)});
   return out;
 }
 

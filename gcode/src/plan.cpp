@@ -135,13 +135,10 @@ bool closed_passes(const Mark& m, double nib, const MachineProfile& machine,
     bool join_next;  // pen down to the next arc of its ring
   };
   std::vector<std::vector<Arc>> rings;  // per pass, its pieces along the spine
-  const std::vector<char> joins = ring_joins(m, nib, options.passes);
   int last_pass = -1;
-  std::size_t i = 0;
-  for (auto& [k, line] : mark_pass_pieces(m, nib, options.passes)) {
-    if (k != last_pass) rings.emplace_back(), last_pass = k;
-    rings.back().push_back({std::move(line), i < joins.size() && joins[i] != 0});
-    ++i;
+  for (RingPiece& piece : mark_ring_pieces(m, nib, options.passes)) {
+    if (piece.pass != last_pass) rings.emplace_back(), last_pass = piece.pass;
+    rings.back().push_back({std::move(piece.line), piece.join_next});
   }
   auto whole = [&](const std::vector<Arc>& r) {
     return r.size() == 1 && r[0].line.size() >= 4 &&

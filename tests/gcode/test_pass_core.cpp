@@ -74,9 +74,9 @@ void run_passes(const Mark& mark, double nib, std::size_t point_cap, std::size_t
   for (int k = 0; k < passes; ++k) {
     pp.clear();
     pass_core::clip_pass(
-        b.p.data(), b.w.data(), b.s.data(), m, pass_core::pass_offset(k, passes, w_max, nib),
-        k == (passes - 1) / 2, nib, b.scratch(),
-        [&](Vec2 v, double s, double o) { pp.add(v, s, o); }, [&] { pp.close(); });
+        b.p.data(), b.w.data(), b.s.data(), m, pass_core::pass_place(k, passes, w_max, nib, false),
+        nib, b.scratch(), [&](Vec2 v, double s, double o) { pp.add(v, s, o); },
+        [&] { pp.close(); });
     most_points = std::max(most_points, pp.point_count);
     most_pieces = std::max(most_pieces, pp.piece_count);
     overflow = overflow || pp.overflow;

@@ -192,15 +192,6 @@ void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n,
   close();
 }
 
-// The pass at nominal offset o (from the widest point).
-template <class Add, class Close>
-void clip_pass(const Vec2* p, const double* w, const double* s, std::size_t n, double o,
-               bool centre, double nib, PassScratch scratch, Add&& add, Close&& close) {
-  PassPlace place;
-  place.o = o, place.centre = centre;
-  clip_pass(p, w, s, n, place, nib, scratch, add, close);
-}
-
 // Pass k of n of a mark w_max wide at its widest, placed the default way or following the
 // local width.
 inline PassPlace pass_place(int k, int n, double w_max, double nib, bool follow_width) {

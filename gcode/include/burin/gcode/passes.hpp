@@ -24,13 +24,20 @@ double pass_offset(int k, int n, double max_width, double nib_width);  // mm, si
 // single-point path (a dot).
 std::vector<Polyline> mark_passes(const core::Mark& mark, double nib_width, int passes_option);
 
-// The same passes before chaining: (pass index k, drawn stretch), in pass order.
+// The same passes before chaining, in pass order: each drawn stretch with its pass index k, and
+// whether the straight pen-down move from its end to the start of the next piece of the same
+// pass (the first after the last: a closed mark's pass goes round) keeps its centre line inside
+// the mark's outline.
+struct RingPiece {
+  int pass = 0;
+  Polyline line;
+  bool join_next = false;
+};
+std::vector<RingPiece> mark_ring_pieces(const core::Mark& mark, double nib_width,
+                                        int passes_option);
+// mark_ring_pieces() without the joins: (pass index k, drawn stretch).
 std::vector<std::pair<int, Polyline>> mark_pass_pieces(const core::Mark& mark, double nib_width,
                                                        int passes_option);
-// Per piece of mark_pass_pieces(): whether the straight pen-down move from its end to the start
-// of the next piece of the same pass (the first after the last: a closed mark's pass goes round)
-// keeps its centre line inside the mark's outline.
-std::vector<char> ring_joins(const core::Mark& mark, double nib_width, int passes_option);
 
 // Polyline offset by `offset` mm along the left normals (per-vertex offsets), with the offset
 // clamped to the local radius of curvature on the inner side and loops cut out.
