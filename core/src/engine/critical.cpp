@@ -6,6 +6,7 @@
 // around a source. No memory beyond the engine's own fixed table.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine_internal.hpp"
 
@@ -18,6 +19,11 @@ namespace {
 // fields have half-integer indices: 1/2 for a wedge, 1 for a centre or a source, -1 a saddle).
 Vec2 deviator(const Tensor& t) {
   return {t.xx - t.yy, 2 * t.xy};
+}
+
+// The deviator at cell centre (c, r) of the shape's direction grid.
+Vec2 deviator_at(const ShapeView& shape, int c, int r) {
+  return deviator(shape.direction[std::size_t(r) * std::size_t(shape.cols) + std::size_t(c)]);
 }
 
 // The signed crossing of the positive x half-axis by the segment a -> b: the winding number's
@@ -33,8 +39,13 @@ int crossing(Vec2 a, Vec2 b) {
   return a_below ? 1 : -1;
 }
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kRays = 32;  // directions sampled around a point to classify it
+
+// The unit direction of ray k of kRays.
+Vec2 ray_direction(int k) {
+  const double a = 2 * std::numbers::pi * k / kRays;
+  return {std::cos(a), std::sin(a)};
+}
 // Steps a turn of a centre's innermost ring (16 raised the vortex disc's CV to 0.010, 8 gives
 // 0.005; docs/engine.md).
 constexpr double kRingSteps = 8;
@@ -46,10 +57,7 @@ constexpr double kRadial = 0.7;       // above, the field runs along the ray
 // kept inside the quad), and |deviator| there over the largest corner's (plus a hair for
 // being off the middle).
 double Engine::vanishing_point(int c, int r, Vec2& p) const {
-  const int cols = shape_.cols;
-  auto at = [&](int i, int j) {
-    return deviator(shape_.direction[std::size_t(j) * std::size_t(cols) + std::size_t(i)]);
-  };
+  auto at = [&](int i, int j) { return deviator_at(shape_, i, j); };
   const Vec2 u[4] = {at(c, r), at(c + 1, r), at(c + 1, r + 1), at(c, r + 1)};
   auto value = [&](double fx, double fy) {
     return u[0] * ((1 - fx) * (1 - fy)) + u[1] * (fx * (1 - fy)) + u[2] * (fx * fy) +
@@ -80,9 +88,7 @@ void Engine::find_critical_points() {
   const int cols = shape_.cols, rows = shape_.rows;
   if (cols < 2 || rows < 2) return;
   const double cw = shape_.cell_w(), ch = shape_.cell_h();
-  auto at = [&](int c, int r) {
-    return deviator(shape_.direction[std::size_t(r) * std::size_t(cols) + std::size_t(c)]);
-  };
+  auto at = [&](int c, int r) { return deviator_at(shape_, c, r); };
   auto dead = [&](int c, int r) {
     return dead_ != nullptr && dead_[std::size_t(r) * std::size_t(cols) + std::size_t(c)] != 0;
   };
@@ -144,8 +150,7 @@ CriticalKind Engine::classify(const CriticalPoint& cp) const {
   double sum = 0;
   int n = 0;
   for (int k = 0; k < kRays; ++k) {
-    const double a = 2 * kPi * k / kRays;
-    const Vec2 ray{std::cos(a), std::sin(a)};
+    const Vec2 ray = ray_direction(k);
     const FieldSample f = sampler_.sample_direction(cp.p + ray * radius);
     if (!f.valid || !f.dir_valid) continue;
     sum += std::fabs(dot(f.dir, ray));
@@ -173,12 +178,11 @@ bool Engine::next_critical_seed(Vec2& p) {
     const bool source = cp.kind == CriticalKind::source;
     const double radius = (source ? 2 : 0.75) * dsep;
     // Rays about d_sep apart along the source's circle.
-    const int every = std::max(1, int(std::floor(kRays * dsep / (2 * kPi * radius))));
+    const int every = std::max(1, int(std::floor(kRays * dsep / (2 * std::numbers::pi * radius))));
     while (critical_ray_ < kRays &&
            (cp.kind == CriticalKind::centre || cp.kind == CriticalKind::source)) {
       const int k = critical_ray_++;
-      const double a = 2 * kPi * k / kRays;
-      const Vec2 ray{std::cos(a), std::sin(a)};
+      const Vec2 ray = ray_direction(k);
       const Vec2 q = cp.p + ray * radius;
       if (source) {
         if (k % every != 0) continue;
@@ -189,7 +193,7 @@ bool Engine::next_critical_seed(Vec2& p) {
       if (!f.valid || !f.dir_valid || std::fabs(dot(f.dir, ray)) > kTangential) continue;
       // At least kRingSteps steps a turn: at the engine's step (d_sep) the ring, 4.7 steps
       // round, was a pentagon, in a coarse grid's field a self-crossing one.
-      ring_step_ = std::min(plan_.step, 2 * kPi * radius / kRingSteps);
+      ring_step_ = std::min(plan_.step, 2 * std::numbers::pi * radius / kRingSteps);
       p = q;
       return true;
     }
