@@ -10,6 +10,7 @@
 
 #include "burin/core/arena_buffer.hpp"
 #include "burin/core/engine.hpp"
+#include "burin/core/ink_width.hpp"
 #include "burin/core/shape_view_host.hpp"
 
 namespace burin::core {
@@ -62,8 +63,7 @@ Mark owned_mark(const MarkView& view) {
   m.shape_index = view.shape_index;
   m.pen = view.pen;
   m.points.assign(view.points, view.points + view.count);
-  // A negative width field (a tone layer where it is not needed) means no ink, like 0.
-  for (MarkPoint& p : m.points) p.width = std::max(p.width, 0.0);
+  for (MarkPoint& p : m.points) p.width = ink_width(p.width);
   return m;
 }
 

@@ -168,7 +168,7 @@ void GcodeOut::mark(const MarkView& m, bool passes_follow_width) {
   mark_.clear();
   for (std::size_t i = 0; i < m.count; ++i) {
     const Vec2 v = apply_affine(g_.place, {m.points[i].x, m.points[i].y});
-    if (mark_.push_back({v.x, v.y, ink_width(m.points[i].width) * g_.width_scale}) !=
+    if (mark_.push_back({v.x, v.y, core::ink_width(m.points[i].width) * g_.width_scale}) !=
         FixedStatus::ok) {
       status_ = GcodeStatus::mark_too_long;
       return;

@@ -9,18 +9,13 @@
 
 #include "burin/base/fixed_vector.hpp"
 #include "burin/base/vec2.hpp"
+#include "burin/core/ink_width.hpp"
 #include "burin/core/job.hpp"
 #include "burin/core/mark_view.hpp"
 #include "burin/core/wire.hpp"
 #include "burin/gcode/pass_core.hpp"
 
 namespace burin::fw {
-
-// A negative width (a tone layer's cells where it is not needed) means no ink, like 0: the
-// host's rule (owned_mark(), core/src/hatch.cpp), so the MCU's marks and passes are the host's.
-inline double ink_width(double w) {
-  return w < 0 ? 0.0 : w;
-}
 
 class GcodeOut {
  public:

@@ -90,7 +90,7 @@ void emit_mark(void* context, const MarkView& m) {
   for (std::size_t i = 0; i < m.count; ++i) {
     f.f32(static_cast<float>(m.points[i].x));
     f.f32(static_cast<float>(m.points[i].y));
-    f.f32(static_cast<float>(fw::ink_width(m.points[i].width)));
+    f.f32(static_cast<float>(core::ink_width(m.points[i].width)));
   }
 }
 
